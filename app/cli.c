@@ -1,0 +1,219 @@
+/* Command-line plumbing (see cli.h). */
+#include "cli.h"
+
+#include <ctype.h>
+#include <math.h>
+#include <stdarg.h>
+#include <string.h>
+
+#include "diskimpact/io.h"
+
+static int opt_index(const struct cli *c, const char *name)
+{
+  for (int i = 0; c->opts[i].name; i++)
+    if (strcmp(c->opts[i].name, name) == 0) return i;
+  return -1;
+}
+
+void cli_bad(struct cli *c, const char *fmt, ...)
+{
+  if (c->rc) return;
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(c->msg, sizeof c->msg, fmt, ap);
+  va_end(ap);
+  c->rc = EXIT_BADINPUT;
+}
+
+int cli_fail(struct cli *c)
+{
+  fprintf(stderr, "diskimpact %s: %s\n", c->cmd, c->msg);
+  return c->rc ? c->rc : EXIT_BADINPUT;
+}
+
+static void print_help(const char *cmd, const struct cli_opt *opts, const char *usage)
+{
+  printf("usage: diskimpact %s %s\n\n%s options:\n", cmd, usage ? usage : "[options]", cmd);
+  for (int i = 0; opts[i].name; i++) {
+    char left[64];
+    snprintf(left, sizeof left, "--%s%s%s", opts[i].name, opts[i].arg ? " " : "", opts[i].arg ? opts[i].arg : "");
+    printf("  %-30s %s\n", left, opts[i].help);
+  }
+  printf("  %-30s %s\n", "--help", "this text");
+}
+
+int cli_parse(struct cli *c, const char *cmd, const struct cli_opt *opts, const char *usage,
+              int argc, char **argv, int first)
+{
+  memset(c, 0, sizeof *c);
+  c->cmd = cmd;
+  c->opts = opts;
+  c->argc = argc;
+  c->argv = argv;
+  for (int i = first; i < argc; i++) {
+    const char *a = argv[i];
+    if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
+      print_help(cmd, opts, usage);
+      return -1;
+    }
+    if (strncmp(a, "--", 2) != 0 || a[2] == '\0') {
+      cli_bad(c, "unexpected argument '%s'; options look like --name value (see 'diskimpact %s --help')", a, cmd);
+      return cli_fail(c);
+    }
+    char name[64];
+    const char *eq = strchr(a + 2, '=');
+    size_t len = eq ? (size_t)(eq - (a + 2)) : strlen(a + 2);
+    if (len >= sizeof name) len = sizeof name - 1;
+    memcpy(name, a + 2, len);
+    name[len] = '\0';
+    int k = opt_index(c, name);
+    if (k < 0) {
+      cli_bad(c, "unknown option '--%s' (see 'diskimpact %s --help')", name, cmd);
+      return cli_fail(c);
+    }
+    if (c->val[k]) {
+      cli_bad(c, "option --%s given twice", name);
+      return cli_fail(c);
+    }
+    if (!opts[k].arg) {
+      if (eq) {
+        cli_bad(c, "--%s is a flag and takes no value", name);
+        return cli_fail(c);
+      }
+      c->val[k] = "1";
+    } else if (eq) {
+      c->val[k] = eq + 1;
+    } else {
+      if (i + 1 >= argc || (strncmp(argv[i + 1], "--", 2) == 0 && !isdigit((unsigned char)argv[i + 1][2]))) {
+        cli_bad(c, "--%s needs a value: --%s %s", name, name, opts[k].arg);
+        return cli_fail(c);
+      }
+      c->val[k] = argv[++i];
+    }
+  }
+  return 0;
+}
+
+int cli_has(const struct cli *c, const char *name)
+{
+  int k = opt_index(c, name);
+  return k >= 0 && c->val[k] != NULL;
+}
+
+const char *cli_str(struct cli *c, const char *name, const char *def)
+{
+  int k = opt_index(c, name);
+  return (k >= 0 && c->val[k]) ? c->val[k] : def;
+}
+
+double cli_num(struct cli *c, const char *name, double def, double lo, int lo_incl, double hi,
+               const char *form)
+{
+  const char *s = cli_str(c, name, NULL);
+  if (!s) return def;
+  double v;
+  if (di_parse_double(s, &v) || !(lo_incl ? v >= lo : v > lo) || !(v <= hi)) {
+    cli_bad(c, "--%s: '%s' is not accepted; expected %s", name, s, form);
+    return def;
+  }
+  return v;
+}
+
+long cli_int(struct cli *c, const char *name, long def, long lo, long hi)
+{
+  const char *s = cli_str(c, name, NULL);
+  if (!s) return def;
+  long v;
+  if (di_parse_long(s, lo, hi, &v)) {
+    cli_bad(c, "--%s: '%s' is not accepted; expected a whole number from %ld to %ld", name, s, lo, hi);
+    return def;
+  }
+  return v;
+}
+
+uint64_t cli_u64(struct cli *c, const char *name, uint64_t def)
+{
+  const char *s = cli_str(c, name, NULL);
+  if (!s) return def;
+  uint64_t v;
+  if (di_parse_u64(s, &v)) {
+    cli_bad(c, "--%s: '%s' is not accepted; expected a whole number from 0 to 18446744073709551615", name, s);
+    return def;
+  }
+  return v;
+}
+
+int cli_report(const char *cmd, const struct di_error *e)
+{
+  fprintf(stderr, "diskimpact %s: %s\n", cmd, e->msg);
+  switch (e->code) {
+  case DI_EINVAL: return EXIT_BADINPUT;
+  case DI_ENUMERIC: return EXIT_NUMERIC;
+  case DI_EINTR: return EXIT_INTERRUPTED;
+  default: return e->code ? e->code : 1;
+  }
+}
+
+void cli_body_params(struct cli *c, struct di_body_params *bp)
+{
+  memset(bp, 0, sizeof *bp);
+  const char *mname = cli_str(c, "model", "lattice");
+  bp->model = di_model_find(mname);
+  if (!bp->model) {
+    cli_bad(c, "--model: '%s' is not accepted; expected lattice or modal", mname);
+    bp->model = &di_model_lattice;
+  }
+  int lattice = bp->model == &di_model_lattice;
+  struct di_lattice_params *L = &bp->lattice;
+  L->radius = cli_num(c, "radius", 20.0, 2.0, 1, 2000.0, "a radius in d0 from 2 to 2000");
+  L->theta = cli_num(c, "theta", 0.0, -360.0, 1, 360.0, "an angle in degrees from -360 to 360") * M_PI / 180.0;
+  L->a0 = lattice ? cli_num(c, "a0", 100.0, 0.0, 0, 1e6, "a positive number (1/d0)") : 100.0;
+  const char *wall = cli_str(c, "wall", "all");
+  if (strcmp(wall, "all") == 0) L->wall = DI_WALL_ALL;
+  else if (strcmp(wall, "rim") == 0) L->wall = DI_WALL_RIM;
+  else cli_bad(c, "--wall: '%s' is not accepted; expected all or rim", wall);
+  L->kappa_disorder = cli_num(c, "kappa-disorder", 0.0, 0.0, 1, 0.999, "a number in [0, 0.999]");
+  L->disorder_seed = cli_u64(c, "seed", 1);
+
+  struct di_modal_params *M = &bp->modal;
+  M->nmax = 30;
+  M->kmax = 30.0;
+  if (cli_has(c, "modes")) {
+    const char *m = cli_str(c, "modes", "");
+    if (strcmp(m, "437") == 0) { M->nmax = 30; M->kmax = 30.0; }
+    else if (strcmp(m, "1189") == 0) { M->nmax = 50; M->kmax = 50.0; }
+    else cli_bad(c, "--modes: '%s' is not accepted; expected 437 or 1189 (or use --nmax/--kmax)", m);
+    if (cli_has(c, "nmax") || cli_has(c, "kmax")) cli_bad(c, "--modes cannot be combined with --nmax/--kmax");
+  }
+  M->nmax = (int)cli_int(c, "nmax", M->nmax, 1, 400);
+  M->kmax = cli_num(c, "kmax", M->kmax, 0.0, 0, 400.0, "a positive cutoff on k_l R, at most 400");
+  M->sigma = cli_num(c, "sigma", 1.0 / 3.0, -1.0, 0, 0.999999, "a Poisson's ratio strictly between -1 and 1");
+  if (cli_has(c, "sigma") && !(M->sigma < 1.0)) cli_bad(c, "--sigma must be below 1");
+  M->a0 = lattice ? 500.0 : cli_num(c, "a0", 500.0, 0.0, 0, 1e6, "a positive number (1/R)");
+  M->nquad = (int)cli_int(c, "nquad", 0, 0, 1000000);
+  if (lattice && (cli_has(c, "nmax") || cli_has(c, "kmax") || cli_has(c, "modes") || cli_has(c, "sigma") || cli_has(c, "nquad")))
+    cli_bad(c, "--nmax/--kmax/--modes/--sigma/--nquad apply to --model modal only");
+  if (!lattice && (cli_has(c, "radius") || cli_has(c, "wall") || cli_has(c, "kappa-disorder")))
+    cli_bad(c, "--radius/--wall/--kappa-disorder apply to --model lattice only (model B lengths are in R)");
+}
+
+void cli_impact_opts(struct cli *c, const struct di_body_params *bp, struct di_impact_opts *o)
+{
+  di_impact_opts_default(o);
+  int lattice = bp->model == &di_model_lattice;
+  const char *iname = cli_str(c, "integrator", lattice ? "rk4" : "sym4");
+  o->scheme = di_scheme_find(iname);
+  if (!o->scheme) {
+    cli_bad(c, "--integrator: '%s' is not accepted; expected %s", iname, di_scheme_names());
+    o->scheme = di_scheme_find("rk4");
+  }
+  double dt0 = lattice ? o->scheme->dt_default_lattice : o->scheme->dt_default_modal;
+  o->dt = cli_num(c, "dt", dt0, 0.0, 0, 10.0, lattice ? "a positive time step in sqrt(m/kappa), at most 10" : "a positive time step in R/c, at most 10");
+  o->temperature = cli_num(c, "temperature", 0.0, 0.0, 1, 1e3, "a temperature >= 0 (m c^2 for model A, M c^2 for model B)");
+  o->keep_drift = cli_has(c, "keep-drift");
+  o->seed = cli_u64(c, "seed", 1);
+  o->contact_frac = cli_num(c, "contact-threshold", 0.01, 0.0, 0, 0.5, "a fraction of the peak force in (0, 0.5]");
+  o->energy_tol = cli_num(c, "energy-tol", 1e-2, 0.0, 0, 1.0, "a relative energy error in (0, 1]");
+}
+
+double cli_time_unit(const struct di_body *b) { return b->radius / b->c; }

@@ -1,0 +1,154 @@
+/* diskimpact impact: one collision, as text or one JSON object. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "cli.h"
+#include "commands.h"
+#include "diskimpact/impact.h"
+#include "diskimpact/io.h"
+#include "diskimpact/lattice.h"
+
+static const struct cli_opt impact_opts[] = {
+  { "v", "V", "impact speed in units of c (required; 0 < V <= 10)" },
+  { "theta", "DEG", "model A orientation in degrees (default 0: a bond along the wall)" },
+  CLI_MODEL_OPTS,
+  CLI_RUN_OPTS,
+  { "json", NULL, "print one JSON object on stdout" },
+  { "trace", "F.csv", "write t, COM height/velocity, wall force, compression per step" },
+  { "trace-every", "K", "trace/dump stride in steps (default 10 for trace, 1000 for dump)" },
+  { "dump", "F.lammpstrj", "model A: LAMMPS text dump of the points (OVITO/VMD)" },
+  { NULL, NULL, NULL },
+};
+
+struct observer {
+  struct di_outfile trace, dump;
+  int dump_every, trace_every;
+  long step;
+  double tu, lu, fu, eu;        /* time, length, force, energy units -> SPEC units */
+  const struct di_lattice *lat; /* for dumps */
+};
+
+static void observe(void *ctx, const struct di_body *b, const struct di_state *s,
+                    const struct di_wall *w, double ycom, double vycom, double h)
+{
+  struct observer *ob = ctx;
+  long k = ob->step++;
+  if (ob->trace.fp && k % ob->trace_every == 0)
+    fprintf(ob->trace.fp, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", s->t / ob->tu, ycom / ob->lu,
+            vycom / b->c, w->force / ob->fu, w->energy / ob->eu, h / ob->lu, w->ymin / ob->lu);
+  if (ob->dump.fp && k % ob->dump_every == 0 && ob->lat) {
+    const struct di_lattice *L = ob->lat;
+    const int N = L->npoints;
+    FILE *fp = ob->dump.fp;
+    fprintf(fp, "ITEM: TIMESTEP\n%ld\nITEM: NUMBER OF ATOMS\n%d\n", k, N);
+    fprintf(fp, "ITEM: BOX BOUNDS pp ff pp\n%.17g %.17g\n%.17g %.17g\n-0.5 0.5\n",
+            -1.5 * L->par.radius, 1.5 * L->par.radius, -0.5 * L->par.radius, 3.0 * L->par.radius);
+    fprintf(fp, "ITEM: ATOMS id type x y z vx vy vz\n");
+    static const char rimtype[2] = { '1', '2' };
+    int r = 0;
+    for (int i = 0; i < N; i++) {
+      int isrim = r < L->nrim && L->rim[r] == i;
+      if (isrim) r++;
+      fprintf(fp, "%d %c %.17g %.17g 0 %.17g %.17g 0\n", i + 1, rimtype[isrim], s->q[i], s->q[N + i], s->p[i], s->p[N + i]);
+    }
+  }
+}
+
+static void json_str(FILE *fp, const char *k, const char *v, int comma)
+{
+  fprintf(fp, "\"%s\": \"%s\"%s", k, v, comma ? ", " : "");
+}
+
+int cmd_impact(int argc, char **argv)
+{
+  struct cli c;
+  int rc = cli_parse(&c, "impact", impact_opts, "--v V [options]", argc, argv, 2);
+  if (rc) return rc < 0 ? 0 : rc;
+  if (!cli_has(&c, "v")) cli_bad(&c, "--v is required: --v V with V the impact speed in units of c (e.g. --v 0.1)");
+  double v = cli_num(&c, "v", 0.1, 0.0, 0, 10.0, "a speed in units of c with 0 < V <= 10, e.g. 0.1");
+  struct di_body_params bp;
+  cli_body_params(&c, &bp);
+  struct di_impact_opts o;
+  cli_impact_opts(&c, &bp, &o);
+  int json = cli_has(&c, "json");
+  const char *trace = cli_str(&c, "trace", NULL), *dump = cli_str(&c, "dump", NULL);
+  long every = cli_int(&c, "trace-every", 0, 1, 100000000);
+  if (dump && bp.model != &di_model_lattice) cli_bad(&c, "--dump applies to --model lattice only");
+  if (c.rc) return cli_fail(&c);
+
+  struct di_error err = { 0 };
+  struct di_body *b;
+  if ((rc = di_body_create(&bp, &b, &err))) return cli_report("impact", &err);
+  o.v = v * b->c;
+
+  struct observer ob = { 0 };
+  ob.tu = b->radius / b->c;
+  ob.lu = b->radius;
+  ob.eu = b->mass * b->c * b->c;
+  ob.fu = ob.eu / b->radius;
+  ob.trace_every = every ? (int)every : 10;
+  ob.dump_every = every ? (int)every : 1000;
+  if (bp.model == &di_model_lattice) ob.lat = (const struct di_lattice *)b;
+  if (trace) {
+    if ((rc = di_outfile_open(&ob.trace, trace, &err))) goto fail;
+    di_write_provenance(ob.trace.fp, argc, argv);
+    fprintf(ob.trace.fp, "# units: t in R/c, y and h in R, v in c, force in M c^2/R, energy in M c^2; "
+                         "h = own compression (COM to lowest rim point), ymin = lowest rim height\n");
+    fprintf(ob.trace.fp, "t,y_com,vy_com,wall_force,wall_energy,h,ymin\n");
+  }
+  if (dump && (rc = di_outfile_open(&ob.dump, dump, &err))) goto fail;
+  if (trace || dump) {
+    o.observe = observe;
+    o.observe_ctx = &ob;
+  }
+
+  struct di_impact_result r;
+  rc = di_impact_run(b, &o, &r, &err);
+  if (rc) goto fail;
+  if ((rc = di_outfile_commit(&ob.trace, &err)) || (rc = di_outfile_commit(&ob.dump, &err))) goto fail;
+
+  const int lattice = bp.model == &di_model_lattice;
+  const double tu = ob.tu;
+  if (json) {
+    FILE *fp = stdout;
+    fputc('{', fp);
+    json_str(fp, "model", b->model->name, 1);
+    fprintf(fp, "\"v\": %.17g, \"e\": %.17g, \"contact_time\": %.17g, \"energy_error\": %.17g, ",
+            v, r.e, r.contact_time / tu, r.energy_error);
+    fprintf(fp, "\"steps\": %zu, \"force_evals\": %zu, ", r.steps, r.force_evals);
+    if (lattice)
+      fprintf(fp, "\"n_points\": %d, \"plastic_flips\": %d, \"plastic_flips_max\": %d, \"radius_d0\": %.17g, \"theta_deg\": %.17g, \"wall\": \"%s\", \"a0\": %.17g, ",
+              di_body_size(b), r.defects, r.defects_max, bp.lattice.radius, bp.lattice.theta * 180.0 / M_PI,
+              bp.lattice.wall == DI_WALL_RIM ? "rim" : "all", bp.lattice.a0);
+    else
+      fprintf(fp, "\"n_modes\": %d, \"nmax\": %d, \"kmax\": %.17g, \"sigma\": %.17g, \"a0\": %.17g, ",
+              di_body_size(b), bp.modal.nmax, bp.modal.kmax, bp.modal.sigma, bp.modal.a0);
+    fprintf(fp, "\"seed\": %llu, \"temperature\": %.17g, \"integrator\": \"%s\", \"dt\": %.17g, ",
+            (unsigned long long)o.seed, o.temperature, o.scheme->name, o.dt);
+    fprintf(fp, "\"v_in\": %.17g, \"v_out\": %.17g, \"peak_force\": %.17g, \"max_compression\": %.17g, \"start_gap\": %.17g, \"t_end\": %.17g, ",
+            r.v_in / b->c, r.v_out / b->c, r.peak_force / ob.fu, r.max_h / ob.lu, r.y_gap / ob.lu, r.t_end / tu);
+    fprintf(fp, "\"contact_threshold\": %.17g, \"time_unit\": \"R/c\", \"elapsed_s\": %.6g, ", o.contact_frac, r.elapsed_s);
+    json_str(fp, "version", di_version(), 1);
+    json_str(fp, "git", di_git_hash(), 0);
+    fputs("}\n", fp);
+  } else {
+    printf("model          %s (%s %d)\n", b->model->name, lattice ? "points" : "modes", di_body_size(b));
+    printf("v_i            %.10g c\n", r.v_in / b->c);
+    printf("e              %.12f\n", r.e);
+    printf("contact time   %.8g R/c (wall force > %g x peak)\n", r.contact_time / tu, o.contact_frac);
+    printf("peak force     %.8g M c^2/R\n", r.peak_force / ob.fu);
+    printf("max compress.  %.8g R\n", r.max_h / ob.lu);
+    if (lattice) printf("flipped tri.   %d after, %d max during\n", r.defects, r.defects_max);
+    printf("energy error   %.3g (relative, max over the run)\n", r.energy_error);
+    printf("steps          %zu (%s, dt = %g), %zu force evaluations, %.3f s\n", r.steps, o.scheme->name, o.dt,
+           r.force_evals, r.elapsed_s);
+  }
+  di_body_free(b);
+  return 0;
+fail:
+  di_outfile_abort(&ob.trace);
+  di_outfile_abort(&ob.dump);
+  di_body_free(b);
+  return cli_report("impact", &err);
+}

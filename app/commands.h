@@ -1,0 +1,8 @@
+/* Subcommands of the diskimpact CLI: each takes the full argv (argv[1] is its name). */
+#ifndef DI_APP_COMMANDS_H
+#define DI_APP_COMMANDS_H
+
+int cmd_impact(int argc, char **argv);
+int cmd_sweep(int argc, char **argv);
+
+#endif

@@ -1,0 +1,49 @@
+/* diskimpact — command-line entry point: dispatch to a subcommand. */
+#include <stdio.h>
+#include <string.h>
+
+#include "commands.h"
+#include "diskimpact/error.h"
+#include "diskimpact/io.h"
+
+struct command {
+  const char *name;
+  int (*run)(int argc, char **argv);
+  const char *help;
+};
+
+static const struct command commands[] = {
+  { "impact", cmd_impact, "one collision: e, contact time, energy error (--json)" },
+  { "sweep", cmd_sweep, "velocities x orientations x samples, in parallel, to CSV" },
+  { NULL, NULL, NULL },
+};
+
+static void usage(FILE *fp)
+{
+  fprintf(fp, "diskimpact %s (git %s): impact of an elastic disk on a wall\n\nusage: diskimpact COMMAND [options]\n\ncommands:\n",
+          di_version(), di_git_hash());
+  for (const struct command *c = commands; c->name; c++) fprintf(fp, "  %-12s %s\n", c->name, c->help);
+  fprintf(fp, "\n'diskimpact COMMAND --help' lists a command's options. Units: speeds in c = sqrt(Y/rho),\n"
+              "times in R/c, lengths in R (model A sizes in d0), energies in M c^2.\n");
+}
+
+int main(int argc, char **argv)
+{
+  di_gsl_quiet();
+  if (argc < 2) {
+    usage(stderr);
+    return 2;
+  }
+  if (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0 || strcmp(argv[1], "help") == 0) {
+    usage(stdout);
+    return 0;
+  }
+  if (strcmp(argv[1], "--version") == 0) {
+    printf("diskimpact %s (git %s)\n", di_version(), di_git_hash());
+    return 0;
+  }
+  for (const struct command *c = commands; c->name; c++)
+    if (strcmp(c->name, argv[1]) == 0) return c->run(argc, argv);
+  fprintf(stderr, "diskimpact: unknown command '%s'; expected one of impact, sweep (see 'diskimpact --help')\n", argv[1]);
+  return 2;
+}

@@ -1,0 +1,23 @@
+/* diskimpact/body.h — create a body of either model from one parameter set,
+ * the single place where a model is chosen by name. */
+#ifndef DISKIMPACT_BODY_H
+#define DISKIMPACT_BODY_H
+
+#include "diskimpact/lattice.h"
+#include "diskimpact/modal.h"
+#include "diskimpact/model.h"
+
+struct di_body_params {
+  const struct di_model *model;   /* &di_model_lattice or &di_model_modal */
+  struct di_lattice_params lattice; /* model A (theta is overridden per orientation by sweeps) */
+  struct di_modal_params modal;   /* model B */
+};
+
+/* Registered models, NULL-terminated; lookup by --model name. */
+extern const struct di_model *const di_models[];
+const struct di_model *di_model_find(const char *name);
+int di_body_create(const struct di_body_params *par, struct di_body **out, struct di_error *err);
+/* Number of points (model A) or modes (model B). */
+int di_body_size(const struct di_body *b);
+
+#endif

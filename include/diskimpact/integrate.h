@@ -1,0 +1,45 @@
+/* diskimpact/integrate.h — fixed-step integrators on a struct di_body.
+ *
+ * Splitting schemes are coefficient tables (SUNDIALS SPRKStep style): one
+ * step is  kick(b[0] dt) flow0(a[0] dt) kick(b[1] dt) ... flow0(a[s-1] dt) kick(b[s] dt),
+ * where flow0 is the exact flow of H0 and kick adds dt*b*f to p.  A force is
+ * evaluated only when q changed since the last one, so first-same-as-last
+ * schemes (velocity Verlet, Forest-Ruth) cost s force evaluations per step.
+ * RK4 is the classical 4-stage Runge-Kutta on the full vector field. */
+#ifndef DISKIMPACT_INTEGRATE_H
+#define DISKIMPACT_INTEGRATE_H
+
+#include "diskimpact/model.h"
+
+#define DI_SCHEME_MAXSTAGES 8
+
+struct di_scheme {
+  const char *name;      /* --integrator value */
+  const char *doc;       /* one line, with the citation */
+  int order;             /* formal order */
+  int symplectic;        /* 1 for splitting schemes */
+  int stages;            /* s: number of flow0 sub-steps (0 for RK4) */
+  double a[DI_SCHEME_MAXSTAGES];      /* flow0 fractions, sum = 1 */
+  double b[DI_SCHEME_MAXSTAGES + 1];  /* kick fractions, sum = 1 */
+  double dt_default_lattice;          /* default dt for model A, sqrt(m/kappa) */
+  double dt_default_modal;            /* default dt for model B, R/c */
+};
+
+/* All schemes, terminated by a NULL name. */
+extern const struct di_scheme di_schemes[];
+const struct di_scheme *di_scheme_find(const char *name);
+/* "rk4|sym4|..." list of names for messages. */
+const char *di_scheme_names(void);
+
+/* Workspace for RK4 (5 n doubles); NULL-safe free. */
+struct di_stepper {
+  const struct di_scheme *scheme;
+  double *w;
+};
+int di_stepper_init(struct di_stepper *st, const struct di_scheme *sc,
+                    const struct di_body *b, struct di_error *err);
+void di_stepper_free(struct di_stepper *st);
+/* Advance s by one step dt. */
+void di_step(const struct di_stepper *st, const struct di_body *b, struct di_state *s, double dt);
+
+#endif

@@ -1,0 +1,63 @@
+/* diskimpact/lattice.h — model A: a triangular lattice of mass points joined
+ * by nearest-neighbour linear springs (SPEC §2).
+ *
+ * Internal units: lattice constant d0 = 1, point mass m = 1, spring constant
+ * kappa = 1, so the bar sound speed c = d0 sqrt(kappa/m) = 1 and the time unit
+ * is sqrt(m/kappa) = d0/c.  Continuum limit (Hoover 1991): Y = 2 kappa/sqrt(3),
+ * sigma = 1/3, rho = 2 m/(sqrt(3) d0^2).
+ *
+ * Layout of q (and p): x of every point, then y of every point (n = 2 N). */
+#ifndef DISKIMPACT_LATTICE_H
+#define DISKIMPACT_LATTICE_H
+
+#include "diskimpact/model.h"
+
+extern const struct di_model di_model_lattice;
+
+enum di_wall_mode { DI_WALL_ALL = 0, DI_WALL_RIM = 1 };
+
+struct di_lattice_params {
+  double radius;        /* R in d0 (>= 2); sites with |r| <= R (1 + 1e-12) are kept */
+  double theta;         /* orientation, radians: theta = 0 puts one bond direction along x */
+  double a0;            /* wall stiffness a0 in 1/d0 (> 0); V0 = m c^2 a0 d0 / 2 */
+  int wall;             /* enum di_wall_mode: every point or only rim points feel the wall */
+  double kappa_disorder;/* relative spread of spring constants (uniform in [1-s, 1+s]); 0 = none */
+  uint64_t disorder_seed;/* seed of the spring-constant disorder */
+};
+
+/* A contiguous run of bonds (a + k, b + k), k = 0 .. len-1. */
+struct di_bond_seg { int a, b, len; };
+
+struct di_lattice {
+  struct di_body body;  /* head: n = 2 N, mass = N, radius = R, c = 1, a0, wall_v = V0 */
+  struct di_lattice_params par;
+  int npoints;          /* N */
+  int nbonds;           /* number of springs */
+  int nrim;             /* points with fewer than 6 neighbours */
+  int *rim;             /* indices of the rim points */
+  int *ai, *aj;         /* axial lattice indices of each point: position = ai a1 + aj a2 (unrotated) */
+  double *x0, *y0;      /* rest positions (rotated, centred on the central site) */
+  int nseg;             /* bond segments (three directions, row by row) */
+  struct di_bond_seg *seg;
+  double *kbond;        /* per-bond spring constants (NULL when uniform), in segment order */
+  int maxseg;           /* longest segment (scratch size) */
+  int ntri;             /* elementary triangles (for plastic-flip detection) */
+  int *tri;             /* 3 ntri point indices, counter-clockwise at rest */
+};
+
+/* Build the lattice. */
+int di_lattice_create(const struct di_lattice_params *par, struct di_lattice **out,
+                      struct di_error *err);
+void di_lattice_free(struct di_lattice *L);
+/* Number of points of a disk of radius R (d0 units), without building it. */
+int di_lattice_count(double radius);
+/* Spring energy only (no wall, no kinetic). */
+double di_lattice_spring_energy(const struct di_lattice *L, const double *q);
+/* Number of elementary triangles whose signed area is negative (flipped). */
+int di_lattice_flipped(const struct di_lattice *L, const double *q);
+
+/* Continuum constants of the lattice (SPEC §2), in units of kappa, m, d0. */
+double di_lattice_young(void);       /* Y = 2 kappa / sqrt(3) */
+double di_lattice_density(void);     /* rho = 2 m / (sqrt(3) d0^2) */
+
+#endif

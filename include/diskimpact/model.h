@@ -1,0 +1,101 @@
+/* diskimpact/model.h — the model interface every experiment works through.
+ *
+ * A model is a const table of functions (struct di_model).  A *body* is one
+ * instance of a model: its read-only data (lattice topology, mode tables),
+ * created once and shared as const by every run.  A run owns a struct
+ * di_state (coordinates, momenta, force cache) and never writes to the body,
+ * so an OpenMP loop over runs needs no locks.
+ *
+ * Dynamics are Hamiltonian, H = H0(q, p) + V(q), with the split chosen so that
+ * the flow of H0 is known exactly:
+ *   model A (lattice): H0 = kinetic energy (free drift), V = springs + wall;
+ *   model B (modal):   H0 = free flight + harmonic modes, V = wall only.
+ * Splitting integrators alternate flow0 (exact H0 flow) and kicks by force();
+ * RK4 uses deriv().  Each model works in its own internal units (model A:
+ * d0 = m = kappa = 1; model B: R = M = c = 1) and converts through the
+ * scale factors in struct di_body, so experiments report in SPEC units.
+ */
+#ifndef DISKIMPACT_MODEL_H
+#define DISKIMPACT_MODEL_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "diskimpact/error.h"
+
+struct di_model;
+struct di_rng;
+
+/* Common head of every model instance; a model's own struct embeds it as its
+ * first member and casts back (see lattice.c, modal.c). Read-only after create. */
+struct di_body {
+  const struct di_model *model;
+  size_t n;             /* number of generalised coordinates; q and p each hold n doubles */
+  double mass;          /* total mass M in internal units */
+  double radius;        /* R in internal length units */
+  double c;             /* bar sound speed c = sqrt(Y/rho) in internal units */
+  double a0;            /* wall stiffness a0 in internal 1/length */
+  double wall_v;        /* wall prefactor: V0 (model A, per point) or V1 (model B) */
+};
+
+/* Observables of the wall interaction at one configuration. */
+struct di_wall {
+  double force;         /* total wall force on the body, +y, internal units */
+  double energy;        /* wall potential energy, internal units */
+  double ymin;          /* lowest rim height (y of the point nearest the wall) */
+};
+
+/* Initial condition of one impact. */
+struct di_init {
+  double v;             /* impact speed (COM moving in -y), internal units */
+  double y_gap;         /* height of the lowest rim point above the wall at start */
+  double temperature;   /* internal thermal energy scale (model A: T/(m c^2), B: T/(M c^2)); 0 = at rest */
+  int keep_drift;       /* T>0: 0 = remove the sample's COM drift (impact speed exactly v), 1 = keep it */
+};
+
+/* Per-run state. q, p, f are owned by the run (di_state_alloc/free). */
+struct di_state {
+  double t;             /* time, internal units */
+  double *q;            /* n generalised coordinates */
+  double *p;            /* n momenta */
+  double *f;            /* n forces -dV/dq at q, valid iff f_valid */
+  int f_valid;          /* 1 when f matches the current q */
+  size_t force_evals;   /* number of force() calls made on this state */
+  double *work;         /* model scratch (work_size doubles), e.g. bond forces */
+};
+
+struct di_model {
+  const char *name;     /* "lattice", "modal" — the --model value */
+  const char *doc;      /* one line for --help */
+  /* scratch doubles one state needs for force() */
+  size_t (*work_size)(const struct di_body *b);
+  void (*free)(struct di_body *b);
+  /* Fill q, p with the initial condition (t = 0). rng may be NULL when T = 0. */
+  int (*init_state)(const struct di_body *b, const struct di_init *ini,
+                    struct di_state *s, struct di_rng *rng, struct di_error *err);
+  /* Exact flow of H0 for time h (h may be negative). */
+  void (*flow0)(const struct di_body *b, double h, double *q, double *p);
+  /* f = -dV/dq at q; work is scratch; returns nothing, never fails. */
+  void (*force)(const struct di_body *b, const double *q, double *f, double *work);
+  /* Full Hamiltonian vector field: dq = dH/dp, dp = -dH/dq (for RK4). */
+  void (*deriv)(const struct di_body *b, const double *q, const double *p,
+                double *dq, double *dp, double *work);
+  /* Total energy H(q, p). */
+  double (*energy)(const struct di_body *b, const double *q, const double *p, double *work);
+  /* Wall observables at q (cheap: touches only what is near the wall). */
+  void (*wall)(const struct di_body *b, const double *q, struct di_wall *w);
+  /* Centre of mass height and vertical velocity. */
+  void (*com)(const struct di_body *b, const double *q, const double *p,
+              double *y, double *vy);
+  /* Irreversible defects at q (model A: flipped triangles); NULL if the model has none. */
+  int (*defects)(const struct di_body *b, const double *q);
+};
+
+int di_state_alloc(struct di_state *s, const struct di_body *b, struct di_error *err);
+void di_state_free(struct di_state *s);
+/* Ensure s->f is the force at s->q. */
+void di_state_force(const struct di_body *b, struct di_state *s);
+
+void di_body_free(struct di_body *b);
+
+#endif

@@ -1,0 +1,44 @@
+/* Per-run state allocation and the force cache (diskimpact/model.h). */
+#include "diskimpact/model.h"
+
+#include <stdlib.h>
+
+int di_state_alloc(struct di_state *s, const struct di_body *b, struct di_error *err)
+{
+  size_t nw = b->model->work_size(b);
+  s->t = 0.0;
+  s->f_valid = 0;
+  s->force_evals = 0;
+  s->q = calloc(3 * b->n, sizeof(double));
+  s->work = calloc(nw ? nw : 1, sizeof(double));
+  if (!s->q || !s->work) {
+    free(s->q);
+    free(s->work);
+    s->q = s->work = NULL;
+    return DI_FAIL(err, DI_ENOMEM, "out of memory for a state of %zu coordinates", b->n);
+  }
+  s->p = s->q + b->n;
+  s->f = s->q + 2 * b->n;
+  return DI_OK;
+}
+
+void di_state_free(struct di_state *s)
+{
+  free(s->q);
+  free(s->work);
+  s->q = s->p = s->f = s->work = NULL;
+}
+
+void di_state_force(const struct di_body *b, struct di_state *s)
+{
+  if (!s->f_valid) {
+    b->model->force(b, s->q, s->f, s->work);
+    s->force_evals++;
+    s->f_valid = 1;
+  }
+}
+
+void di_body_free(struct di_body *b)
+{
+  if (b) b->model->free(b);
+}

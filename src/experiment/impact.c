@@ -1,0 +1,194 @@
+/* One normal impact (protocol in diskimpact/impact.h). */
+#include "diskimpact/impact.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "diskimpact/rng.h"
+
+void di_impact_opts_default(struct di_impact_opts *o)
+{
+  memset(o, 0, sizeof *o);
+  o->gap_eps = 1e-12;
+  o->end_eps = 1e-12;
+  o->contact_frac = 0.01;
+  o->energy_tol = 1e-2;
+  o->energy_every = 64;
+  o->observe_stride = 1;
+}
+
+static double now_s(void)
+{
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+/* Growable (t, F) history for the contact time. */
+struct hist { double *t, *f; size_t n, cap; };
+
+static int hist_push(struct hist *h, double t, double f)
+{
+  if (h->n == h->cap) {
+    size_t cap = h->cap ? 2 * h->cap : 4096;
+    double *nt = realloc(h->t, cap * sizeof(double));
+    if (!nt) return -1;
+    h->t = nt;
+    double *nf = realloc(h->f, cap * sizeof(double));
+    if (!nf) return -1;
+    h->f = nf;
+    h->cap = cap;
+  }
+  h->t[h->n] = t;
+  h->f[h->n] = f;
+  h->n++;
+  return 0;
+}
+
+/* Span between the first up-crossing and the last down-crossing of thr. */
+static double contact_span(const struct hist *h, double thr)
+{
+  size_t i0 = 0, i1 = 0;
+  int found = 0;
+  for (size_t i = 0; i < h->n; i++)
+    if (h->f[i] >= thr) { if (!found) i0 = i; i1 = i; found = 1; }
+  if (!found) return 0.0;
+  double ta = h->t[i0], tb = h->t[i1];
+  if (i0 > 0) {
+    double f0 = h->f[i0 - 1], f1 = h->f[i0];
+    ta = h->t[i0 - 1] + (thr - f0) / (f1 - f0) * (h->t[i0] - h->t[i0 - 1]);
+  }
+  if (i1 + 1 < h->n) {
+    double f0 = h->f[i1], f1 = h->f[i1 + 1];
+    tb = h->t[i1] + (f0 - thr) / (f0 - f1) * (h->t[i1 + 1] - h->t[i1]);
+  }
+  return tb - ta;
+}
+
+int di_impact_run(const struct di_body *b, const struct di_impact_opts *o,
+                  struct di_impact_result *res, struct di_error *err)
+{
+  const struct di_model *m = b->model;
+  memset(res, 0, sizeof *res);
+  if (!(o->v > 0.0) || !isfinite(o->v))
+    return DI_FAIL(err, DI_EINVAL, "impact speed must be a positive number, got %g", o->v);
+  if (!(o->dt > 0.0) || !isfinite(o->dt))
+    return DI_FAIL(err, DI_EINVAL, "time step must be a positive number, got %g", o->dt);
+  if (!(o->temperature >= 0.0) || !isfinite(o->temperature))
+    return DI_FAIL(err, DI_EINVAL, "temperature must be >= 0, got %g", o->temperature);
+
+  double t0 = now_s();
+  struct di_state s;
+  struct di_stepper st = { 0 };
+  struct hist h = { 0 };
+  int rc = di_state_alloc(&s, b, err);
+  if (rc) return rc;
+  rc = di_stepper_init(&st, o->scheme, b, err);
+  if (rc) goto out;
+
+  struct di_rng rng;
+  di_rng_init(&rng, o->seed, o->task);
+  struct di_init ini = { .v = o->v, .y_gap = 0.0, .temperature = o->temperature,
+                         .keep_drift = o->keep_drift };
+  const double ke_ref = 0.5 * b->mass * o->v * o->v;
+
+  /* Start height: wall energy at y_gap = 0, then shift so it is gap_eps * KE. */
+  struct di_rng rng0 = rng;
+  rc = m->init_state(b, &ini, &s, o->temperature > 0 ? &rng : NULL, err);
+  if (rc) goto out;
+  struct di_wall w;
+  m->wall(b, s.q, &w);
+  double lowest0 = w.ymin;  /* = 0 by construction */
+  ini.y_gap = w.energy > 0 ? fmax(0.0, log(w.energy / (o->gap_eps * ke_ref)) / b->a0) : 0.0;
+  rng = rng0;
+  rc = m->init_state(b, &ini, &s, o->temperature > 0 ? &rng : NULL, err);
+  if (rc) goto out;
+  (void)lowest0;
+  res->y_gap = ini.y_gap;
+
+  double ycom, vycom;
+  m->com(b, s.q, s.p, &ycom, &vycom);
+  m->wall(b, s.q, &w);
+  const double dist0 = ycom - w.ymin;  /* rest distance COM - lowest rim point */
+  res->v_in = -vycom;
+  const double E0 = m->energy(b, s.q, s.p, s.work);
+  res->e0 = E0;
+  if (!(res->v_in > 0.0)) {
+    rc = DI_FAIL(err, DI_EINVAL, "the thermal sample moves away from the wall (COM velocity %g); use a lower temperature or remove the drift", vycom);
+    goto out;
+  }
+  const double R = b->radius, c = b->c;
+  double tmax = o->tmax;
+  if (tmax <= 0.0) {
+    double lg = log(4.0 * c / o->v);
+    tmax = ini.y_gap / o->v + 20.0 * M_PI * R / c * sqrt(lg > 1.0 ? lg : 1.0) + 20.0 * R / c;
+  }
+  const double end_e = o->end_eps * ke_ref;
+  const int every = o->energy_every > 0 ? o->energy_every : 64;
+  const int stride = o->observe_stride > 0 ? o->observe_stride : 1;
+  double maxerr = 0.0, peak = 0.0, maxh = 0.0;
+  int dmax = m->defects ? 0 : -1;
+  size_t steps = 0;
+  if (hist_push(&h, 0.0, w.force)) { rc = DI_FAIL(err, DI_ENOMEM, "out of memory for the force history"); goto out; }
+  if (o->observe) o->observe(o->observe_ctx, b, &s, &w, ycom, vycom, 0.0);
+
+  for (;;) {
+    di_step(&st, b, &s, o->dt);
+    steps++;
+    m->wall(b, s.q, &w);
+    m->com(b, s.q, s.p, &ycom, &vycom);
+    if (!isfinite(ycom) || !isfinite(vycom) || !isfinite(w.energy)) {
+      rc = DI_FAIL(err, DI_ENUMERIC, "numerical failure at t = %g: non-finite state (time step %g too large?)", s.t, o->dt);
+      goto out;
+    }
+    double hh = dist0 - (ycom - w.ymin);
+    if (hh > maxh) maxh = hh;
+    if (w.force > peak) peak = w.force;
+    if (hist_push(&h, s.t, w.force)) { rc = DI_FAIL(err, DI_ENOMEM, "out of memory for the force history"); goto out; }
+    if (o->observe && steps % (size_t)stride == 0) o->observe(o->observe_ctx, b, &s, &w, ycom, vycom, hh);
+    int done = vycom > 0.0 && w.energy <= end_e;
+    if (steps % (size_t)every == 0 || done) {
+      double E = m->energy(b, s.q, s.p, s.work);
+      double rel = fabs(E - E0) / fabs(E0);
+      if (!(rel <= o->energy_tol)) {
+        rc = DI_FAIL(err, DI_ENUMERIC, "numerical failure at t = %g: relative energy error %.3g exceeds %g (time step %g too large?)",
+                     s.t, rel, o->energy_tol, o->dt);
+        goto out;
+      }
+      if (rel > maxerr) maxerr = rel;
+      if (m->defects) {
+        int d = m->defects(b, s.q);
+        if (d > dmax) dmax = d;
+      }
+    }
+    if (done) break;
+    if (s.t > tmax) {
+      rc = DI_FAIL(err, DI_ENUMERIC, "no separation from the wall by t = %g (internal units); the run was stopped", tmax);
+      goto out;
+    }
+    if (o->cancel && o->cancel(o->cancel_ctx)) {
+      rc = DI_FAIL(err, DI_EINTR, "interrupted at t = %g", s.t);
+      goto out;
+    }
+  }
+  res->v_out = vycom;
+  res->e = vycom / res->v_in;
+  res->t_end = s.t;
+  res->peak_force = peak;
+  res->max_h = maxh;
+  res->contact_time = contact_span(&h, o->contact_frac * peak);
+  res->energy_error = maxerr;
+  res->steps = steps;
+  res->force_evals = s.force_evals;
+  res->defects = m->defects ? m->defects(b, s.q) : -1;
+  res->defects_max = dmax;
+  res->elapsed_s = now_s() - t0;
+out:
+  free(h.t);
+  free(h.f);
+  di_stepper_free(&st);
+  di_state_free(&s);
+  return rc;
+}

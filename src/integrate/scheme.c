@@ -1,0 +1,148 @@
+/* Fixed-step integrators: splitting schemes as coefficient tables plus
+ * classical RK4 (see diskimpact/integrate.h for the step convention). */
+#include "diskimpact/integrate.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* Forest & Ruth 1990 / Yoshida 1990 triple jump: w1 = 1/(2 - 2^(1/3)), w0 = 1 - 2 w1. */
+#define FR_W1 1.3512071919596576340476878
+#define FR_W0 (-1.7024143839193152680953757)
+
+/* McLachlan 1995 (SIAM J. Sci. Comput. 16, 151), RKN order 4 with 5 force
+ * evaluations ("SB3A"): valid when H0 is quadratic in p only (model A). */
+#define ML_A1 0.40518861839525227722
+#define ML_A2 (-0.28714404081652408900)
+#define ML_A3 (0.5 - (ML_A1 + ML_A2))
+#define ML_B1 (-3.0 / 73.0)
+#define ML_B2 (17.0 / 59.0)
+#define ML_B3 (1.0 - 2.0 * (ML_B1 + ML_B2))
+
+/* Blanes & Moan 2002 (J. Comput. Appl. Math. 142, 313), PRK S6: general
+ * separable order 4, 6 force evaluations, 7 flows of H0. */
+#define BM_A1 0.0792036964311957
+#define BM_A2 0.353172906049774
+#define BM_A3 (-0.0420650803577195)
+#define BM_A4 (1.0 - 2.0 * (BM_A1 + BM_A2 + BM_A3))
+#define BM_B1 0.209515106613362
+#define BM_B2 (-0.143851773179818)
+#define BM_B3 (0.5 - (BM_B1 + BM_B2))
+
+const struct di_scheme di_schemes[] = {
+  { .name = "verlet", .doc = "velocity Verlet (kick-drift-kick), order 2, 1 force/step",
+    .order = 2, .symplectic = 1, .stages = 1,
+    .a = { 1.0 }, .b = { 0.5, 0.5 },
+    .dt_default_lattice = 5e-3, .dt_default_modal = 5e-3 },
+  { .name = "sym4", .doc = "Forest-Ruth/Yoshida 1990 triple jump, order 4, 3 forces/step",
+    .order = 4, .symplectic = 1, .stages = 3,
+    .a = { FR_W1, FR_W0, FR_W1 },
+    .b = { 0.5 * FR_W1, 0.5 * (FR_W0 + FR_W1), 0.5 * (FR_W0 + FR_W1), 0.5 * FR_W1 },
+    .dt_default_lattice = 5e-3, .dt_default_modal = 5e-3 },
+  { .name = "rkn4", .doc = "McLachlan 1995 SB3A Runge-Kutta-Nystrom, order 4 for H0 = p^2/2m, 5 forces/step",
+    .order = 4, .symplectic = 1, .stages = 6,
+    .a = { ML_A1, ML_A2, ML_A3, ML_A3, ML_A2, ML_A1 },
+    .b = { 0.0, ML_B1, ML_B2, ML_B3, ML_B2, ML_B1, 0.0 },
+    .dt_default_lattice = 5e-3, .dt_default_modal = 5e-3 },
+  { .name = "bm4", .doc = "Blanes-Moan 2002 PRK S6, order 4, 6 forces/step",
+    .order = 4, .symplectic = 1, .stages = 7,
+    .a = { BM_A1, BM_A2, BM_A3, BM_A4, BM_A3, BM_A2, BM_A1 },
+    .b = { 0.0, BM_B1, BM_B2, BM_B3, BM_B3, BM_B2, BM_B1, 0.0 },
+    .dt_default_lattice = 5e-3, .dt_default_modal = 5e-3 },
+  { .name = "rk4", .doc = "classical Runge-Kutta, order 4, 4 forces/step (not symplectic)",
+    .order = 4, .symplectic = 0, .stages = 0,
+    .dt_default_lattice = 1.6e-3, .dt_default_modal = 1.6e-3 },
+  { .name = NULL },
+};
+
+const struct di_scheme *di_scheme_find(const char *name)
+{
+  for (const struct di_scheme *s = di_schemes; s->name; s++)
+    if (strcmp(s->name, name) == 0) return s;
+  return NULL;
+}
+
+const char *di_scheme_names(void) { return "verlet|sym4|rkn4|bm4|rk4"; }
+
+int di_stepper_init(struct di_stepper *st, const struct di_scheme *sc,
+                    const struct di_body *b, struct di_error *err)
+{
+  st->scheme = sc;
+  st->w = NULL;
+  if (!sc->symplectic) {
+    st->w = malloc(sizeof(double) * 6 * b->n);
+    if (!st->w) return DI_FAIL(err, DI_ENOMEM, "out of memory for the RK4 workspace (%zu doubles)", 6 * b->n);
+  }
+  return DI_OK;
+}
+
+void di_stepper_free(struct di_stepper *st)
+{
+  free(st->w);
+  st->w = NULL;
+}
+
+static void step_split(const struct di_scheme *sc, const struct di_body *b,
+                       struct di_state *s, double dt)
+{
+  const size_t n = b->n;
+  for (int k = 0; k <= sc->stages; k++) {
+    double bk = sc->b[k];
+    if (bk != 0.0) {
+      di_state_force(b, s);
+      const double h = bk * dt;
+      double *restrict p = s->p;
+      const double *restrict f = s->f;
+      for (size_t i = 0; i < n; i++) p[i] += h * f[i];
+    }
+    if (k < sc->stages && sc->a[k] != 0.0) {
+      b->model->flow0(b, sc->a[k] * dt, s->q, s->p);
+      s->f_valid = 0;
+    }
+  }
+  s->t += dt;
+}
+
+/* Classical RK4 on (q, p): y' = X(y), 4 vector-field evaluations. */
+static void step_rk4(double *w, const struct di_body *b, struct di_state *s, double dt)
+{
+  const size_t n = b->n;
+  double *kq = w, *kp = w + n;           /* stage derivative */
+  double *aq = w + 2 * n, *ap = w + 3 * n; /* accumulated increment */
+  double *yq = w + 4 * n, *yp = w + 5 * n; /* stage point */
+  const double c[4] = { 0.0, 0.5, 0.5, 1.0 };
+  const double wgt[4] = { 1.0 / 6.0, 1.0 / 3.0, 1.0 / 3.0, 1.0 / 6.0 };
+  for (int st = 0; st < 4; st++) {
+    const double *q = s->q, *p = s->p;
+    if (st > 0) {
+      const double h = c[st] * dt;
+      for (size_t i = 0; i < n; i++) {
+        yq[i] = s->q[i] + h * kq[i];
+        yp[i] = s->p[i] + h * kp[i];
+      }
+      q = yq;
+      p = yp;
+    }
+    b->model->deriv(b, q, p, kq, kp, s->work);
+    s->force_evals++;
+    const double h = wgt[st] * dt;
+    if (st == 0)
+      for (size_t i = 0; i < n; i++) { aq[i] = h * kq[i]; ap[i] = h * kp[i]; }
+    else
+      for (size_t i = 0; i < n; i++) { aq[i] += h * kq[i]; ap[i] += h * kp[i]; }
+  }
+  for (size_t i = 0; i < n; i++) {
+    s->q[i] += aq[i];
+    s->p[i] += ap[i];
+  }
+  s->f_valid = 0;
+  s->t += dt;
+}
+
+void di_step(const struct di_stepper *st, const struct di_body *b, struct di_state *s, double dt)
+{
+  if (st->scheme->symplectic)
+    step_split(st->scheme, b, s, dt);
+  else
+    step_rk4(st->w, b, s, dt);
+}
