@@ -4,5 +4,12 @@
 
 int cmd_impact(int argc, char **argv);
 int cmd_sweep(int argc, char **argv);
+int cmd_modes(int argc, char **argv);
+int cmd_spectrum(int argc, char **argv);
+int cmd_compress(int argc, char **argv);
+int cmd_hysteresis(int argc, char **argv);
+int cmd_theory(int argc, char **argv);
+int cmd_reproduce(int argc, char **argv);
+int cmd_extrapolate(int argc, char **argv);
 
 #endif

@@ -1,1 +1,23 @@
-# tests
+# Every tests/test_*.c is a C test executable linked to the library; every
+# tests/cli_*.sh is a shell test run against the CLI (DI_BIN). Adding a test
+# is adding a file. Tests whose name ends in _slow get the label "slow".
+file(GLOB DI_C_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.c)
+foreach(src ${DI_C_TESTS})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/src)
+  target_link_libraries(${name} PRIVATE diskimpact)
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES TIMEOUT 600 ENVIRONMENT "OMP_NUM_THREADS=2")
+  if(name MATCHES "_slow$")
+    set_tests_properties(${name} PROPERTIES LABELS slow)
+  endif()
+endforeach()
+
+file(GLOB DI_SH_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli_*.sh)
+foreach(src ${DI_SH_TESTS})
+  get_filename_component(name ${src} NAME_WE)
+  add_test(NAME ${name} COMMAND bash ${src})
+  set_tests_properties(${name} PROPERTIES TIMEOUT 600
+    ENVIRONMENT "DI_BIN=$<TARGET_FILE:diskimpact_cli>;DI_SRC=${CMAKE_SOURCE_DIR};OMP_NUM_THREADS=2")
+endforeach()

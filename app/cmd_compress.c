@@ -1,0 +1,12 @@
+/* diskimpact compress: not implemented yet (placeholder so the command table is stable). */
+#include <stdio.h>
+
+#include "commands.h"
+
+int cmd_compress(int argc, char **argv)
+{
+  (void)argc;
+  (void)argv;
+  fprintf(stderr, "diskimpact compress: not available in this build yet\n");
+  return 2;
+}

@@ -1,0 +1,12 @@
+/* diskimpact reproduce: not implemented yet (placeholder so the command table is stable). */
+#include <stdio.h>
+
+#include "commands.h"
+
+int cmd_reproduce(int argc, char **argv)
+{
+  (void)argc;
+  (void)argv;
+  fprintf(stderr, "diskimpact reproduce: not available in this build yet\n");
+  return 2;
+}
