@@ -26,7 +26,12 @@ struct di_lattice_params {
 };
 
 /* A contiguous run of bonds (a + k, b + k), k = 0 .. len-1. */
-struct di_bond_seg { int a, b, len; };
+struct di_bond_seg { int a, b, len, dir; };  /* dir 0: a1, 1: a2, 2: a2 - a1 */
+
+/* Force-kernel layout (force.c): the a2 and a2 - a1 bonds of the point pair
+ * rows (j, j+1) in one loop over the a-sites a .. a+len-1, whose a2 partner
+ * is b + k and a2 - a1 partner b + k - 1. */
+struct di_row_pair { int a, b, len; };
 
 struct di_lattice {
   struct di_body body;  /* head: n = 2 N, mass = N, radius = R, c = 1, a0, wall_v = V0 */
@@ -40,7 +45,11 @@ struct di_lattice {
   int nseg;             /* bond segments (three directions, row by row) */
   struct di_bond_seg *seg;
   double *kbond;        /* per-bond spring constants (NULL when uniform), in segment order */
-  int maxseg;           /* longest segment (scratch size) */
+  int maxseg;           /* longest segment */
+  double *kdir;         /* 3 N: constant of the bond from point s in direction d at kdir[d N + s], 0 if none */
+  int nrp;              /* row pairs of the kernel */
+  struct di_row_pair *rp;
+  int maxrp;            /* longest row pair */
   int ntri;             /* elementary triangles (for plastic-flip detection) */
   int *tri;             /* 3 ntri point indices, counter-clockwise at rest */
 };

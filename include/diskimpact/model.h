@@ -26,6 +26,11 @@
 struct di_model;
 struct di_rng;
 
+/* Every coordinate array (q, p, f and integrator stage copies) is allocated
+ * with DI_PAD zero doubles past its n entries, so kernels may run whole SIMD
+ * blocks past the end of a run of points (lanes masked, memory valid). */
+#define DI_PAD 16
+
 /* Common head of every model instance; a model's own struct embeds it as its
  * first member and casts back (see lattice.c, modal.c). Read-only after create. */
 struct di_body {

@@ -9,7 +9,8 @@ int di_state_alloc(struct di_state *s, const struct di_body *b, struct di_error 
   s->t = 0.0;
   s->f_valid = 0;
   s->force_evals = 0;
-  s->q = calloc(3 * b->n, sizeof(double));
+  const size_t stride = b->n + DI_PAD;
+  s->q = calloc(3 * stride, sizeof(double));
   s->work = calloc(nw ? nw : 1, sizeof(double));
   if (!s->q || !s->work) {
     free(s->q);
@@ -17,8 +18,8 @@ int di_state_alloc(struct di_state *s, const struct di_body *b, struct di_error 
     s->q = s->work = NULL;
     return DI_FAIL(err, DI_ENOMEM, "out of memory for a state of %zu coordinates", b->n);
   }
-  s->p = s->q + b->n;
-  s->f = s->q + 2 * b->n;
+  s->p = s->q + stride;
+  s->f = s->q + 2 * stride;
   return DI_OK;
 }
 

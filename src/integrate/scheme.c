@@ -70,7 +70,7 @@ int di_stepper_init(struct di_stepper *st, const struct di_scheme *sc,
   st->scheme = sc;
   st->w = NULL;
   if (!sc->symplectic) {
-    st->w = malloc(sizeof(double) * 6 * b->n);
+    st->w = calloc(6 * (b->n + DI_PAD), sizeof(double));
     if (!st->w) return DI_FAIL(err, DI_ENOMEM, "out of memory for the RK4 workspace (%zu doubles)", 6 * b->n);
   }
   return DI_OK;
@@ -106,10 +106,10 @@ static void step_split(const struct di_scheme *sc, const struct di_body *b,
 /* Classical RK4 on (q, p): y' = X(y), 4 vector-field evaluations. */
 static void step_rk4(double *w, const struct di_body *b, struct di_state *s, double dt)
 {
-  const size_t n = b->n;
-  double *kq = w, *kp = w + n;           /* stage derivative */
-  double *aq = w + 2 * n, *ap = w + 3 * n; /* accumulated increment */
-  double *yq = w + 4 * n, *yp = w + 5 * n; /* stage point */
+  const size_t n = b->n, m = n + DI_PAD;  /* arrays padded (model.h) */
+  double *kq = w, *kp = w + m;            /* stage derivative */
+  double *aq = w + 2 * m, *ap = w + 3 * m; /* accumulated increment */
+  double *yq = w + 4 * m, *yp = w + 5 * m; /* stage point */
   const double c[4] = { 0.0, 0.5, 0.5, 1.0 };
   const double wgt[4] = { 1.0 / 6.0, 1.0 / 3.0, 1.0 / 3.0, 1.0 / 6.0 };
   for (int st = 0; st < 4; st++) {

@@ -14,48 +14,80 @@
 
 /* Beyond a0 y > WALL_CUT the wall term, < exp(-60) V0 ~ 1e-26 V0, is dropped. */
 #define WALL_CUT 60.0
+/* Points per chunk of the a1-bond pass (scratch 2 x 8 KB). */
+#define DI_CHUNK 512
 
 static const struct di_lattice *LAT(const struct di_body *b) { return (const struct di_lattice *)b; }
 
-static size_t lat_work_size(const struct di_body *b) { return 2 * (size_t)LAT(b)->maxseg + 2; }
+static size_t lat_work_size(const struct di_body *b)
+{
+  return 2 * (size_t)DI_CHUNK + 5 + 4 * ((size_t)LAT(b)->maxrp + 2) + 8;
+}
 
-/* Spring forces into fx, fy (overwritten); returns nothing.
- * Each segment: bond vectors into scratch (vectorised), then two scatter
- * loops (each vectorises: within one loop the targets are distinct). */
+/* Spring forces into f (overwritten).
+ * Layout (lattice.h): points row by row, so every a1 bond is (s, s+1) and all
+ * of them form one loop over the whole disk (masked by kdir = 0 at row ends);
+ * the a2 and a2 - a1 bonds of a pair of rows share one loop over the lower
+ * row.  Bond forces go to scratch, and each b-end is then updated in a
+ * separate pass, so every loop vectorises with no gathers or conflicts.
+ * Masked lanes read valid memory (arrays are padded, model.h) and are
+ * removed by a select, never by multiplying (their r may be 0). */
 static void spring_forces(const struct di_lattice *L, const double *restrict q,
                           double *restrict f, double *restrict work)
 {
   const int N = L->npoints;
-  const double *x = q, *y = q + N;
-  double *fx = f, *fy = f + N;
-  double *restrict tx = work, *restrict ty = work + L->maxseg + 1;
-  memset(f, 0, sizeof(double) * 2 * N);
-  const double *kb = L->kbond;
-  for (int s = 0; s < L->nseg; s++) {
-    const int a = L->seg[s].a, b = L->seg[s].b, len = L->seg[s].len;
-    const double *xa = x + a, *ya = y + a, *xb = x + b, *yb = y + b;
-    if (kb) {
-      for (int k = 0; k < len; k++) {
-        double dx = xb[k] - xa[k], dy = yb[k] - ya[k];
-        double r = sqrt(dx * dx + dy * dy);
-        double c = kb[k] * (1.0 - 1.0 / r);   /* kappa (r - d0) / r */
-        tx[k] = c * dx;
-        ty[k] = c * dy;
-      }
-      kb += len;
-    } else {
-      for (int k = 0; k < len; k++) {
-        double dx = xb[k] - xa[k], dy = yb[k] - ya[k];
-        double r = sqrt(dx * dx + dy * dy);
-        double c = 1.0 - 1.0 / r;
-        tx[k] = c * dx;
-        ty[k] = c * dy;
-      }
+  const double *restrict x = q, *restrict y = q + N;
+  double *restrict fx = f, *restrict fy = f + N;
+  /* a1 bonds in chunks of DI_CHUNK points, so the scratch stays in L1 for
+   * large disks; t[-1] carries the last bond of the previous chunk. */
+  double *restrict t1x = work + 1, *restrict t1y = work + DI_CHUNK + 3;
+  t1x[-1] = t1y[-1] = 0.0;
+  for (int s0 = 0; s0 < N; s0 += DI_CHUNK) {
+    const int n = N - s0 < DI_CHUNK ? N - s0 : DI_CHUNK;
+    const double *restrict xs = x + s0, *restrict ys = y + s0, *restrict k1 = L->kdir + s0;
+    for (int s = 0; s < n; s++) {
+      double dx = xs[s + 1] - xs[s], dy = ys[s + 1] - ys[s];
+      double r = sqrt(dx * dx + dy * dy);
+      double c = k1[s] != 0.0 ? k1[s] * (1.0 - 1.0 / r) : 0.0;   /* kappa (r - d0) / r */
+      t1x[s] = c * dx;
+      t1y[s] = c * dy;
     }
-    double *fxa = fx + a, *fya = fy + a;
-    for (int k = 0; k < len; k++) { fxa[k] += tx[k]; fya[k] += ty[k]; }
-    double *fxb = fx + b, *fyb = fy + b;
-    for (int k = 0; k < len; k++) { fxb[k] -= tx[k]; fyb[k] -= ty[k]; }
+    double *restrict fxs = fx + s0, *restrict fys = fy + s0;
+    for (int s = 0; s < n; s++) {
+      fxs[s] = t1x[s] - t1x[s - 1];
+      fys[s] = t1y[s] - t1y[s - 1];
+    }
+    t1x[-1] = t1x[n - 1];
+    t1y[-1] = t1y[n - 1];
+  }
+  const int m = L->maxrp + 2;
+  double *restrict t2x = work + 2 * DI_CHUNK + 5, *restrict t2y = t2x + m, *restrict t3x = t2y + m, *restrict t3y = t3x + m;
+  t2x[-1] = t2y[-1] = 0.0;
+  for (int ip = 0; ip < L->nrp; ip++) {
+    const int a = L->rp[ip].a, b = L->rp[ip].b, len = L->rp[ip].len;
+    const double *restrict xa = x + a, *restrict ya = y + a, *restrict xb = x + b, *restrict yb = y + b;
+    const double *restrict k2 = L->kdir + N + a, *restrict k3 = L->kdir + 2 * N + a;
+    double *restrict fxa = fx + a, *restrict fya = fy + a;
+    for (int k = 0; k < len; k++) {
+      double dx2 = xb[k] - xa[k], dy2 = yb[k] - ya[k];
+      double dx3 = xb[k - 1] - xa[k], dy3 = yb[k - 1] - ya[k];
+      double r2 = sqrt(dx2 * dx2 + dy2 * dy2), r3 = sqrt(dx3 * dx3 + dy3 * dy3);
+      double c2 = k2[k] != 0.0 ? k2[k] * (1.0 - 1.0 / r2) : 0.0;
+      double c3 = k3[k] != 0.0 ? k3[k] * (1.0 - 1.0 / r3) : 0.0;
+      t2x[k] = c2 * dx2;
+      t2y[k] = c2 * dy2;
+      t3x[k] = c3 * dx3;
+      t3y[k] = c3 * dy3;
+      fxa[k] += c2 * dx2 + c3 * dx3;
+      fya[k] += c2 * dy2 + c3 * dy3;
+    }
+    t3x[len] = t3y[len] = 0.0;
+    /* partner b + j receives the a2 bond of site j and the a2 - a1 bond of site j + 1 */
+    double *restrict fxb = fx + b, *restrict fyb = fy + b;
+    for (int j = -1; j < len; j++) {
+      fxb[j] -= t2x[j] + t3x[j + 1];
+      fyb[j] -= t2y[j] + t3y[j + 1];
+    }
   }
 }
 

@@ -93,6 +93,8 @@ void di_lattice_free(struct di_lattice *L)
   free(L->seg);
   free(L->kbond);
   free(L->tri);
+  free(L->kdir);
+  free(L->rp);
   free(L);
 }
 
@@ -102,6 +104,7 @@ static void add_seg(struct di_lattice *L, const struct rows *rw, int r, int rr, 
 {
   if (hi < lo) return;
   struct di_bond_seg *s = &L->seg[L->nseg++];
+  s->dir = di == 1 ? 0 : di == 0 ? 1 : 2;
   s->a = rw->start[r] + (int)(lo - rw->imin[r]);
   s->b = rw->start[rr] + (int)(lo + di - rw->imin[rr]);
   s->len = (int)(hi - lo + 1);
@@ -184,6 +187,23 @@ int di_lattice_create(const struct di_lattice_params *par, struct di_lattice **o
     di_rng_init(&rng, par->disorder_seed, 0xD15C0u);
     for (int b = 0; b < L->nbonds; b++)
       L->kbond[b] = 1.0 + par->kappa_disorder * (2.0 * di_rng_uniform(&rng) - 1.0);
+  }
+  /* Kernel layout: per-direction constants by a-site, and row pairs. */
+  L->kdir = calloc(3 * (size_t)n, sizeof(double));
+  L->rp = malloc(sizeof(struct di_row_pair) * (size_t)nr);
+  if (!L->kdir || !L->rp) goto nomem;
+  for (int sg = 0, bi = 0; sg < L->nseg; sg++)
+    for (int k = 0; k < L->seg[sg].len; k++, bi++)
+      L->kdir[(size_t)L->seg[sg].dir * n + L->seg[sg].a + k] = L->kbond ? L->kbond[bi] : 1.0;
+  for (int r = 0; r + 1 < nr; r++) {
+    if (rw.imax[r] < rw.imin[r] || rw.imax[r + 1] < rw.imin[r + 1]) continue;
+    long lo = lmax(rw.imin[r], rw.imin[r + 1]), hi = lmin(rw.imax[r], rw.imax[r + 1] + 1);
+    if (hi < lo) continue;
+    struct di_row_pair *p = &L->rp[L->nrp++];
+    p->a = rw.start[r] + (int)(lo - rw.imin[r]);
+    p->b = rw.start[r + 1] + (int)(lo - rw.imin[r + 1]);
+    p->len = (int)(hi - lo + 1);
+    if (p->len > L->maxrp) L->maxrp = p->len;
   }
   rows_free(&rw);
 
