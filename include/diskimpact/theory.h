@@ -114,6 +114,9 @@ int di_thermal_edot_full(const struct di_thermal_material *m, double F, double *
  *   sigma_ii/p0 = -2 [Re sqrt(1 + zeta^2) - y^],  zeta = y^ + i x^,
  * and its gradient d/dx^, d/dy^ (so grad sigma_ii = p0/a (gx, gy)). */
 void di_hertz_trace(double xh, double yh, double *s, double *gx, double *gy);
+/* Eq. (a5) with the prefactor y read as y^ (as printed, p0 y has the wrong dimension): the
+ * components sigma_xx/p0, sigma_yy/p0. Their sum is y^ times the printed (a5b). */
+void di_hertz_stress_a5(double xh, double yh, double *sxx, double *syy);
 /* Eq. (a5b) exactly as printed (inconsistent with (a9) and (a10): for documentation/tests). */
 double di_hertz_trace_a5b(double xh, double yh);
 /* Eq. (a10) with the missing 1/a restored, by GSL quadrature: sigma_ii/p0 at (x^, y^ > 0). */

@@ -69,6 +69,15 @@ double di_hertz_trace_a5b(double xh, double yh)
   return 2.0 - s / q - s2 * s * xh * xh / (q * q * q * (s2 * s2 + y2)) - q * (s2 * s2 + 2.0 * y2) / (s * (s2 * s2 + y2));
 }
 
+void di_hertz_stress_a5(double xh, double yh, double *sxx, double *syy)
+{
+  double r2 = xh * xh + yh * yh, b = 1.0 - r2;
+  double s2 = 0.5 * (-b + sqrt(b * b + 4.0 * yh * yh)); /* eq. (a8) */
+  double s = sqrt(s2), q = sqrt(1.0 + s2), y2 = yh * yh;
+  *sxx = yh * (2.0 - s / q - q / s - xh * xh * s2 * s / (q * q * q * (s2 * s2 + y2)));
+  *syy = -yh * y2 * q / (s * (s2 * s2 + y2));
+}
+
 struct a10_par {
   double x, y;
 };
