@@ -71,6 +71,25 @@ int main(void)
     di_qs2d_run(0.01, &o, &rh, &err);
     test_true(rf.tau < rh.tau && rf.e > rh.e, "force-zero end comes before h = 0 with e larger");
   }
+  /* 2D first order in A (derived in docs/theory.md): along the elastic orbit h' = v cos(t/sqrt(L)),
+   * Delta E = A v^2 pi/(2 sqrt(L)), so 1 - e -> pi A/(2 sqrt(ln(4c/v))): e -> 1 only logarithmically */
+  {
+    o.end = DI_QS_END_FORCE;
+    o.A = 1e-4;
+    double prev = 0;
+    int mono = 1;
+    double last = 0;
+    for (int k = 1; k <= 8; k++) {
+      double v = pow(10.0, -k);
+      struct di_qs_result r;
+      di_qs2d_run(v, &o, &r, &err);
+      last = (1 - r.e) * 2 * sqrt(log(4 / v)) / (M_PI * o.A);
+      if (!(last > prev)) mono = 0;
+      prev = last;
+    }
+    test_true(mono, "2D: (1-e) 2 sqrt(ln 4/v)/(pi A) increases towards 1 as v -> 0");
+    test_abs(last, 1.0, 0.01, "2D: 1 - e = pi A/(2 sqrt(ln 4c/v)) at v = 1e-8, A = 1e-4");
+  }
   /* 3D: 1 - e = C1 A k^{2/5} v^{1/5}; measure the exponent (criterion h = 0 as in Ramirez 1999) */
   o.end = DI_QS_END_H0;
   o.A = 1e-3;
