@@ -103,5 +103,14 @@ int main(void)
   }
   test_rel(di_thermal_g_estimate(1e7), 4 * (4 - M_PI) + M_PI / 4, 1e-5, "consistent estimate -> 4(4-pi) + pi/4");
   test_rel(di_thermal_g_paper(), (M_PI * M_PI + 128 - 32 * M_PI) / 64, 1e-15, "G implied by gamma0 = 4 pi^2 gamma0");
+  /* E_dot full vs (a23.1): ratio = G(R/a)/(4 pi^2 gamma0), with a from (a6) */
+  {
+    struct di_thermal_material m = { 2.0, 3.0, 0.01, 5.0, 1.0 / M_PI, 1.0 / 3.0, 1.0 };
+    double F = 1e-4, ed, a = di_thermal_halfwidth(&m, F);
+    struct di_thermal_g g;
+    int rc = di_thermal_edot_full(&m, F, &ed, &err) || di_thermal_g_mapped(1.0 / a, DI_THERMAL_FLAT, 1e-10, &g, &err);
+    test_rel(rc ? NAN : ed / di_thermal_edot_estimate(&m, F), g.G / di_thermal_g_paper(), 1e-12,
+             "E_dot(full)/E_dot(a23) = G/(4 pi^2 gamma0)");
+  }
   return test_summary();
 }
