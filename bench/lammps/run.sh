@@ -13,7 +13,9 @@
 #   lmp-all    LAMMPS, 1 process, wall force evaluated on every atom
 #   lmp-cut    LAMMPS, 1 process, wall only on atoms with a0 y < 60 (our kernel's cut)
 #   lmp-cut-2  LAMMPS, 2 MPI ranks, same as lmp-cut
-# plus one LAMMPS validation run that also tallies the wall energy (etotal).
+# plus one LAMMPS validation run that also tallies the wall energy (etotal) every
+# 64 steps -- the very steps at which di_impact_run checks its energy, so the two
+# maximal relative energy errors must agree too.
 # Times: "process" = whole command, wall clock; "loop" = the time-stepping
 # loop only (ours: elapsed_s of di_impact_run, which also computes the wall
 # observables and COM every step and the energy every 64 steps; LAMMPS: its
@@ -95,7 +97,7 @@ if [[ -n $mpirun ]] && command -v "$mpirun" >/dev/null; then
     for ((i = 1; i <= reps; i++)); do lmp_run lmp-cut-2 "$i" "${mpi[@]}" -- -var wallcut 1; done
   fi
 fi
-lmp_run lmp-check 1 -- -var wallcut 0 -var wallE 1
+lmp_run lmp-check 1 -- -var wallcut 0 -var wallE 1 -var thermo 64
 grep -m1 "MPI tasks x" "$out/lmp-all.1.log" | sed 's/^[0-9.%]* CPU use with/LAMMPS serial run:/'
 
 # 4. Report.
@@ -111,15 +113,19 @@ echo "(ratio = LAMMPS time / our time, medians of $reps; loop = time stepping on
 
 # e: ours = v_out / v_in; LAMMPS = final vcm_y / initial |vcm_y| (the same definition) and / v.
 echo
-echo "e ours                      $e_ours"
+vout_ours=$(sed 's/.*"v_out": \([^,]*\),.*/\1/' "$out/ours.1.json")
+echo "e ours                      $e_ours   (v_out $vout_ours)"
 for c in "${configs[@]}" lmp-check; do
   r=$(grep -h '^LAMMPS_RESULT' "$out/$c.1.log")
   ev=$(echo "$r" | awk '{for (i = 1; i < NF; i++) if ($i == "e_over_v") print $(i + 1)}')
   ei=$(echo "$r" | awk '{for (i = 1; i < NF; i++) if ($i == "e_over_vin") print $(i + 1)}')
-  awk -v c="$c" -v ev="$ev" -v ei="$ei" -v eo="$e_ours" 'function dig(a, b) {d = a - b; d = d < 0 ? -d : d; return d == 0 ? "all 17" : sprintf("%.1f", -log(d / b) / log(10))}
-    BEGIN {printf "e %-9s vcm/v_in      %s  (agrees to %s digits)\n  %-9s vcm/%-9s %s  (%s digits)\n", c, ei, dig(ei, eo), "", "v", ev, dig(ev, eo)}'
+  vf=$(echo "$r" | awk '{for (i = 1; i < NF; i++) if ($i == "vcm_y_final") print $(i + 1)}')
+  awk -v c="$c" -v ev="$ev" -v ei="$ei" -v eo="$e_ours" -v vf="$vf" -v vo="$vout_ours" \
+    'function dig(a, b) {d = a - b; d = d < 0 ? -d : d; return d == 0 ? "all 17" : sprintf("%.1f", -log(d / b) / log(10))}
+    BEGIN {printf "e %-9s vcm/v_in      %s  (agrees to %s digits; final vcm %s: %s digits)\n  %-9s vcm/%-9s %s  (%s digits)\n",
+                  c, ei, dig(ei, eo), vf, dig(vf, vo), "", "v", ev, dig(ev, eo)}'
 done
 # Energy conservation of the LAMMPS validation run (thermo lines: step time pe ke etotal ycm vcm).
 awk '$1 == "Step" {f = 1; next} /^Loop time/ {f = 0} f && NF == 7 {if (!n++) e0 = $5; d = ($5 - e0) / e0; d = d < 0 ? -d : d; if (d > m) m = d}
-     END {printf "LAMMPS energy check (wall energy included, thermo every 10000 steps): max |E - E0|/E0 = %.3g\n", m}' "$out/lmp-check.1.log"
-echo "ours: energy_error $(sed 's/.*"energy_error": \([^,]*\),.*/\1/' "$out/ours.1.json") (max over checks every 64 steps)"
+     END {printf "energy error LAMMPS %.17g (max |E - E0|/E0 over steps 0, 64, 128, ..., last; wall energy included)\n", m}' "$out/lmp-check.1.log"
+echo "energy error ours   $(sed 's/.*"energy_error": \([^,]*\),.*/\1/' "$out/ours.1.json") (the same steps)"
