@@ -1,5 +1,6 @@
 /* diskimpact/modal.h — model B: a continuum elastic disk expanded in its
- * free-vibration modes (Gerl & Zippelius 1999; SPEC §3).
+ * free-vibration modes (Gerl & Zippelius 1999; SPEC §3; derivation in
+ * docs/modal.md).
  *
  * Internal units: R = M = c = 1 (c = sqrt(Y/rho)), so times are in R/c,
  * energies in M c^2.  Layout of q (and p): q[0] = COM height y0, q[1..N] =
@@ -16,13 +17,64 @@ struct di_modal_params {
   double kmax;          /* cutoff on k_l R = omega R / c_l (> 0) */
   double sigma;         /* Poisson's ratio, in (-1, 1); default 1/3 */
   double a0;            /* wall stiffness in 1/R (> 0); V1 = M c^2 a0 R / 2 */
-  int nquad;            /* rim quadrature points on the contact arc; 0 = automatic */
+  int nquad;            /* rim quadrature nodes on the half circle [-pi/2, pi/2]; 0 = automatic */
 };
 
+/* ---- mode spectrum of the traction-free disk (src/modal/modes.c) ---- */
+
+enum di_mode_parity {
+  DI_MODE_COS = 0,      /* u_r ~ cos(n phi), u_phi ~ sin(n phi): excited by a normal impact at T = 0 */
+  DI_MODE_TORSION = 1   /* n = 0 torsional (u_r = 0, u_phi(r)): the other parity, kept for later thermal work */
+};
+
+/* One free-vibration mode; lengths in R, omega in c/R. */
+struct di_mode {
+  int n;                /* angular order */
+  int l;                /* radial index 0, 1, ... within (n, parity), by increasing frequency */
+  int parity;           /* enum di_mode_parity */
+  double kR;            /* k_l R = omega R / c_l: the root of the frequency equation */
+  double omega;         /* angular frequency in c/R (= kR c_l / c) */
+  double A, B;          /* potential amplitudes: Phi = A J_n(k r) cos(n phi), Psi = B J_n(q r) sin(n phi) */
+  double C, S;          /* rim values u_r(R), u_phi(R) of the normalised shape (C >= 0 by convention) */
+};
+
+/* A mode table, shared read-only by every run. */
+struct di_mode_table {
+  double sigma;         /* Poisson's ratio */
+  int nmax;             /* n <= nmax */
+  double kmax;          /* k_l R <= kmax */
+  int count;            /* number of modes */
+  struct di_mode *mode; /* sorted by (parity, n, l) */
+  double min_gap;       /* smallest distance in kR between consecutive roots of one n (resolution check) */
+};
+
+/* Build the table: every root of the frequency equation with n <= nmax and
+ * 0 < k_l R <= kmax of the cos parity (plus the n = 0 torsional modes with
+ * k_l R <= kmax if with_torsion).  Rigid-body modes are excluded.  Roots are
+ * bracketed on a grid of step dx (0 = default 0.01) and polished with Brent. */
+int di_modes_build(int nmax, double kmax, double sigma, int with_torsion, double dx,
+                   struct di_mode_table **out, struct di_error *err);
+void di_modes_free(struct di_mode_table *t);
+/* Scaled frequency function of order n at x = k_l R (cos parity, incl. n = 0
+ * breathing): zero exactly at the eigenfrequencies, O(1) in size, no poles. */
+double di_mode_freqfun(int n, double x, double sigma);
+/* Number of sign changes of di_mode_freqfun(n, .) on (x_lo, kmax] with step dx,
+ * evaluated point by point (an independent count for the tests). */
+int di_mode_count_grid(int n, double kmax, double sigma, double x_lo, double dx);
+/* Radial shape (u_r(r), u_phi(r)) of a mode at r in [0, 1] (units of R). */
+void di_mode_shape(const struct di_mode *m, double sigma, double r, double *ur, double *uphi);
+/* Ratio c_l / c for Poisson's ratio sigma: 1 / sqrt(1 - sigma^2). */
+double di_modal_cl(double sigma);
+
+/* ---- the model ---- */
 struct di_modal;
 int di_modal_create(const struct di_modal_params *par, struct di_modal **out, struct di_error *err);
 void di_modal_free(struct di_modal *m);
 /* Number of modes (excluding COM) of the body. */
 int di_modal_nmodes(const struct di_modal *m);
+/* The body's mode table (read-only). */
+const struct di_mode_table *di_modal_table(const struct di_modal *m);
+/* Number of rim quadrature nodes on [-pi/2, pi/2] and their spacing. */
+int di_modal_nquad(const struct di_modal *m);
 
 #endif
