@@ -18,7 +18,13 @@ struct di_modal_params {
   double sigma;         /* Poisson's ratio, in (-1, 1); default 1/3 */
   double a0;            /* wall stiffness in 1/R (> 0); V1 = M c^2 a0 R / 2 */
   int nquad;            /* rim quadrature nodes on the half circle [-pi/2, pi/2]; 0 = automatic */
+  int blas;             /* node-harmonic products: 0 = default (plain loops), 1 = cblas_dgemv (OpenBLAS) */
 };
+
+/* Tail cut of the wall quadrature: nodes whose rim height is provably more
+ * than DI_MODAL_CUT / a0 above the lowest rim point are skipped (their
+ * integrand is < exp(-DI_MODAL_CUT) of the peak; docs/modal.md). */
+#define DI_MODAL_CUT 40.0
 
 /* ---- mode spectrum of the traction-free disk (src/modal/modes.c) ---- */
 

@@ -1,0 +1,360 @@
+/* Model B dynamics (SPEC §3.2; docs/modal.md): the disk as COM + free
+ * vibration modes, the wall acting on the rim only.
+ *
+ *   H  = P0^2/2M + sum_j [P_j^2/2M + M w_j^2 Q_j^2/2] + V1 int_{-pi/2}^{pi/2} exp(-a0 y(phi)) dphi
+ *   y(phi) = y0 - R cos(phi) - sum_j Q_j g_j(phi),
+ *   g_j(phi) = C_j cos(n_j phi) cos(phi) - S_j sin(n_j phi) sin(phi)            (eq. rim)
+ * phi from the downward axis (e_r = (sin phi, -cos phi), e_phi = (cos phi, sin phi)),
+ * so the y component of u_r e_r + u_phi e_phi is -u_r cos(phi) + u_phi sin(phi).
+ *
+ * Key factorisation: g_j = (C_j + S_j)/2 cos((n_j+1) phi) + (C_j - S_j)/2 cos((n_j-1) phi),
+ * so the rim shape depends on the modes only through nmax + 2 cosine
+ * coefficients F_m = sum_j Q_j [..]: y(phi) = y0 - cos(phi) - sum_m F_m cos(m phi).
+ * The rim quadrature then costs O(nodes x nmax) instead of O(nodes x N), and
+ * the mode forces come back through the moments E_m = sum_i w_i e_i cos(m phi_i).
+ *
+ * Quadrature: trapezoid on nq uniform nodes of [-pi/2, pi/2] (spectrally
+ * accurate for a smooth integrand that is negligible at both ends), restricted
+ * to |phi| < phi_c with the rigorous envelope bound |sum_m F_m cos(m phi)| <= D = sum_m |F_m|:
+ * every skipped node has y > y(0) + CUT/a0 >= ymin + CUT/a0.
+ * Internal units R = M = c = 1; V1 = M c^2 a0 R / 2. */
+#include "diskimpact/modal.h"
+
+#include <cblas.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "diskimpact/rng.h"
+
+struct di_modal {
+  struct di_body body;          /* head: n = N + 1, mass 1, radius 1, c 1, a0, wall_v = V1 */
+  struct di_modal_params par;
+  struct di_mode_table *tab;    /* cos-parity modes, sorted by (n, l) */
+  int N;                        /* number of modes */
+  int M;                        /* number of rim harmonics m = 0 .. nmax + 1 */
+  double *omega;                /* N frequencies, c/R */
+  int *mp, *mm;                 /* harmonic indices n + 1 and |n - 1| of each mode */
+  double *cp, *cm;              /* (C + S)/2 and (C - S)/2 of each mode */
+  int nq;                       /* quadrature nodes on [-pi/2, pi/2] (odd: node ic is phi = 0) */
+  int ic;                       /* centre node */
+  double h;                     /* node spacing */
+  double *cphi;                 /* cos(phi_i) */
+  double *w;                    /* trapezoid weights (h, h/2 at the ends) */
+  double *T;                    /* nq x M row-major: cos(m phi_i) */
+};
+
+static const struct di_modal *MOD(const struct di_body *b) { return (const struct di_modal *)b; }
+
+const struct di_mode_table *di_modal_table(const struct di_modal *m) { return m->tab; }
+int di_modal_nmodes(const struct di_modal *m) { return m->N; }
+int di_modal_nquad(const struct di_modal *m) { return m->nq; }
+
+void di_modal_free(struct di_modal *m)
+{
+  if (!m) return;
+  di_modes_free(m->tab);
+  free(m->omega);
+  free(m->mp);
+  free(m->mm);
+  free(m->cp);
+  free(m->cm);
+  free(m->cphi);
+  free(m->w);
+  free(m->T);
+  free(m);
+}
+
+/* Default node count: spacing at most 0.25/sqrt(a0) (the undeformed contact
+ * integrand is a Gaussian of width 1/sqrt(a0) in phi) and pi/(4 (nmax + 2))
+ * (4 nodes per half wavelength of the highest rim harmonic); e converges to
+ * < 1e-7 at this spacing (tests/test_modal_quad.c). */
+static int default_nquad(int nmax, double a0)
+{
+  double h = fmin(0.25 / sqrt(a0), M_PI / (4.0 * (nmax + 2)));
+  int nq = (int)ceil(M_PI / h) + 1;
+  return nq | 1;
+}
+
+int di_modal_create(const struct di_modal_params *par, struct di_modal **out, struct di_error *err)
+{
+  *out = NULL;
+  if (par->nmax < 1 || par->nmax > 400) return DI_FAIL(err, DI_EINVAL, "--nmax must be a whole number from 1 to 400, got %d", par->nmax);
+  if (!(par->kmax > 0.0) || par->kmax > 400.0) return DI_FAIL(err, DI_EINVAL, "--kmax must be in (0, 400], got %g", par->kmax);
+  if (!(par->sigma > -1.0 && par->sigma < 1.0)) return DI_FAIL(err, DI_EINVAL, "--sigma must be strictly between -1 and 1, got %g", par->sigma);
+  if (!(par->a0 > 0.0) || !isfinite(par->a0)) return DI_FAIL(err, DI_EINVAL, "--a0 must be a positive number (1/R), got %g", par->a0);
+  if (par->nquad < 0 || par->nquad == 1 || par->nquad > 200001)
+    return DI_FAIL(err, DI_EINVAL, "--nquad must be 0 (automatic) or from 3 to 200001, got %d", par->nquad);
+
+  struct di_modal *m = calloc(1, sizeof *m);
+  if (!m) return DI_FAIL(err, DI_ENOMEM, "out of memory for the modal body");
+  int rc = di_modes_build(par->nmax, par->kmax, par->sigma, 0, 0.0, &m->tab, err);
+  if (rc) { di_modal_free(m); return rc; }
+  if (m->tab->count == 0) {
+    di_modal_free(m);
+    return DI_FAIL(err, DI_EINVAL, "--kmax %g holds no vibration mode (the lowest has k_l R = 1.35 at sigma = 1/3); use a larger --kmax", par->kmax);
+  }
+  m->par = *par;
+  m->N = m->tab->count;
+  m->M = par->nmax + 2;
+  m->nq = par->nquad ? (par->nquad | 1) : default_nquad(par->nmax, par->a0);
+  m->ic = (m->nq - 1) / 2;
+  m->h = M_PI / (m->nq - 1);
+  const int N = m->N, M = m->M, nq = m->nq;
+  m->omega = malloc(sizeof(double) * N);
+  m->mp = malloc(sizeof(int) * N);
+  m->mm = malloc(sizeof(int) * N);
+  m->cp = malloc(sizeof(double) * N);
+  m->cm = malloc(sizeof(double) * N);
+  m->cphi = malloc(sizeof(double) * nq);
+  m->w = malloc(sizeof(double) * nq);
+  m->T = malloc(sizeof(double) * (size_t)nq * M);
+  if (!m->omega || !m->mp || !m->mm || !m->cp || !m->cm || !m->cphi || !m->w || !m->T) {
+    di_modal_free(m);
+    return DI_FAIL(err, DI_ENOMEM, "out of memory for the modal tables");
+  }
+  for (int j = 0; j < N; j++) {
+    const struct di_mode *md = &m->tab->mode[j];
+    m->omega[j] = md->omega;
+    m->mp[j] = md->n + 1;
+    m->mm[j] = abs(md->n - 1);
+    m->cp[j] = 0.5 * (md->C + md->S);
+    m->cm[j] = 0.5 * (md->C - md->S);
+  }
+  for (int i = 0; i < nq; i++) {
+    double phi = (i - m->ic) * m->h;
+    m->cphi[i] = cos(phi);
+    m->w[i] = (i == 0 || i == nq - 1) ? 0.5 * m->h : m->h;
+    for (int k = 0; k < M; k++) m->T[(size_t)i * M + k] = cos(k * phi);
+  }
+  m->body.model = &di_model_modal;
+  m->body.n = (size_t)N + 1;
+  m->body.mass = 1.0;
+  m->body.radius = 1.0;
+  m->body.c = 1.0;
+  m->body.a0 = par->a0;
+  m->body.wall_v = 0.5 * par->a0;   /* V1 = M c^2 a0 R / 2 */
+  *out = m;
+  return DI_OK;
+}
+
+/* Rim harmonics F_m from the mode amplitudes; returns the envelope D = sum |F_m|. */
+static double rim_harmonics(const struct di_modal *m, const double *restrict Q, double *restrict F)
+{
+  memset(F, 0, sizeof(double) * m->M);
+  for (int j = 0; j < m->N; j++) {
+    F[m->mp[j]] += m->cp[j] * Q[j];
+    F[m->mm[j]] += m->cm[j] * Q[j];
+  }
+  double D = 0.0;
+  for (int k = 0; k < m->M; k++) D += fabs(F[k]);
+  return D;
+}
+
+/* Active node range [i0, i1]: all nodes that may lie within CUT/a0 of the lowest rim point. */
+static void active_range(const struct di_modal *m, const double *F, double D, int *i0, int *i1)
+{
+  double sF = 0.0;
+  for (int k = 0; k < m->M; k++) sF += F[k];
+  /* y(0) = y0 - 1 - sF; skipped nodes need y0 - cos(phi) - D > y(0) + CUT/a0 */
+  double s = 1.0 + sF - D - DI_MODAL_CUT / m->body.a0;
+  int half = m->ic;
+  if (s > -1.0 && s < 1.0) {
+    int k = (int)ceil(acos(s) / m->h);
+    if (k < half) half = k;
+  } else if (s >= 1.0) half = 0;
+  *i0 = m->ic - half;
+  *i1 = m->ic + half;
+}
+
+/* y at nodes i0..i1 into y[]. */
+static void rim_heights(const struct di_modal *m, double y0, const double *F, int i0, int i1, double *restrict y)
+{
+  const int M = m->M, cnt = i1 - i0 + 1;
+  const double *restrict T = m->T + (size_t)i0 * M;
+  if (m->par.blas) {
+    for (int i = 0; i < cnt; i++) y[i] = y0 - m->cphi[i0 + i];
+    cblas_dgemv(CblasRowMajor, CblasNoTrans, cnt, M, -1.0, T, M, F, 1, 1.0, y, 1);
+    return;
+  }
+  for (int i = 0; i < cnt; i++) {
+    const double *restrict row = T + (size_t)i * M;
+    double s = 0.0;
+    for (int k = 0; k < M; k++) s += row[k] * F[k];
+    y[i] = y0 - m->cphi[i0 + i] - s;
+  }
+}
+
+/* Wall energy and forces: f[0] = -dV/dy0, f[1..N] = -dV/dQ_j (if f); work: 2 M + 2 nq. */
+static double wall_eval(const struct di_modal *m, const double *q, double *f, double *work,
+                        double *ftot, double *ymin)
+{
+  const int M = m->M, N = m->N;
+  double *F = work, *E = work + M, *y = work + 2 * M, *e = y + m->nq;
+  double D = rim_harmonics(m, q + 1, F);
+  int i0, i1;
+  active_range(m, F, D, &i0, &i1);
+  const int cnt = i1 - i0 + 1;
+  rim_heights(m, q[0], F, i0, i1, y);
+  const double a0 = m->body.a0, V1 = m->body.wall_v;
+  double S = 0.0;
+  int imin = 0;
+  for (int i = 0; i < cnt; i++) {
+    e[i] = m->w[i0 + i] * exp(-a0 * y[i]);
+    S += e[i];
+    if (y[i] < y[imin]) imin = i;
+  }
+  if (ymin) {
+    double ym = y[imin];
+    if (imin > 0 && imin + 1 < cnt) {   /* parabola through the three lowest nodes */
+      double c2 = y[imin + 1] - 2.0 * y[imin] + y[imin - 1], c1 = y[imin + 1] - y[imin - 1];
+      if (c2 > 0.0) ym -= c1 * c1 / (8.0 * c2);
+    }
+    *ymin = ym;
+  }
+  if (ftot) *ftot = a0 * V1 * S;
+  if (f) {
+    f[0] = a0 * V1 * S;
+    /* moments E_m = sum_i w_i e^{-a0 y_i} cos(m phi_i) */
+    const double *restrict T = m->T + (size_t)i0 * M;
+    if (m->par.blas) {
+      cblas_dgemv(CblasRowMajor, CblasTrans, cnt, M, 1.0, T, M, e, 1, 0.0, E, 1);
+    } else {
+      memset(E, 0, sizeof(double) * M);
+      for (int i = 0; i < cnt; i++) {
+        const double *restrict row = T + (size_t)i * M;
+        const double ei = e[i];
+        for (int k = 0; k < M; k++) E[k] += ei * row[k];
+      }
+    }
+    const double g = -a0 * V1;
+    for (int j = 0; j < N; j++) f[1 + j] = g * (m->cp[j] * E[m->mp[j]] + m->cm[j] * E[m->mm[j]]);
+  }
+  return V1 * S;
+}
+
+static size_t mod_work_size(const struct di_body *b) { return 2 * (size_t)MOD(b)->M + 2 * (size_t)MOD(b)->nq; }
+
+static void mod_force(const struct di_body *b, const double *q, double *f, double *work)
+{
+  wall_eval(MOD(b), q, f, work, NULL, NULL);
+}
+
+/* Exact flow of H0: free flight of the COM, each mode rotated in its phase plane. */
+static void mod_flow0(const struct di_body *b, double h, double *restrict q, double *restrict p)
+{
+  const struct di_modal *m = MOD(b);
+  q[0] += h * p[0];   /* M = 1 */
+  const double *restrict w = m->omega;
+  double *restrict Q = q + 1, *restrict P = p + 1;
+  for (int j = 0; j < m->N; j++) {
+    double s = sin(w[j] * h), c = cos(w[j] * h);
+    double Qj = Q[j], Pj = P[j];
+    Q[j] = c * Qj + s * Pj / w[j];
+    P[j] = c * Pj - s * w[j] * Qj;
+  }
+}
+
+static void mod_deriv(const struct di_body *b, const double *q, const double *p,
+                      double *dq, double *dp, double *work)
+{
+  const struct di_modal *m = MOD(b);
+  memcpy(dq, p, sizeof(double) * b->n);
+  wall_eval(m, q, dp, work, NULL, NULL);
+  for (int j = 0; j < m->N; j++) dp[1 + j] -= m->omega[j] * m->omega[j] * q[1 + j];
+}
+
+static double mod_energy(const struct di_body *b, const double *q, const double *p, double *work)
+{
+  const struct di_modal *m = MOD(b);
+  double E = 0.5 * p[0] * p[0];
+  for (int j = 0; j < m->N; j++) E += 0.5 * (p[1 + j] * p[1 + j] + m->omega[j] * m->omega[j] * q[1 + j] * q[1 + j]);
+  return E + wall_eval(m, q, NULL, work, NULL, NULL);
+}
+
+/* Wall observables without scratch (the vtable gives none): one streaming
+ * pass over the active nodes with a 3-node window for the minimum. */
+static void mod_wall(const struct di_body *b, const double *q, struct di_wall *wo)
+{
+  const struct di_modal *m = MOD(b);
+  const int M = m->M;
+  double F[M];
+  double D = rim_harmonics(m, q + 1, F);
+  int i0, i1;
+  active_range(m, F, D, &i0, &i1);
+  const double a0 = m->body.a0, V1 = m->body.wall_v;
+  double S = 0.0, ybest = INFINITY, yl = NAN, yr = NAN, yprev = NAN;
+  int best = -1;
+  for (int i = i0; i <= i1; i++) {
+    const double *row = m->T + (size_t)i * M;
+    double s = 0.0;
+    for (int k = 0; k < M; k++) s += row[k] * F[k];
+    double y = q[0] - m->cphi[i] - s;
+    S += m->w[i] * exp(-a0 * y);
+    if (best == i - 1) yr = y;
+    if (y < ybest) { ybest = y; best = i; yl = yprev; yr = NAN; }
+    yprev = y;
+  }
+  double ym = ybest;
+  if (isfinite(yl) && isfinite(yr)) {
+    double c2 = yr - 2.0 * ybest + yl, c1 = yr - yl;
+    if (c2 > 0.0) ym -= c1 * c1 / (8.0 * c2);
+  }
+  wo->energy = V1 * S;
+  wo->force = a0 * V1 * S;
+  wo->ymin = ym;
+}
+
+static void mod_com(const struct di_body *b, const double *q, const double *p, double *y, double *vy)
+{
+  (void)b;
+  *y = q[0];
+  *vy = p[0];   /* M = 1 */
+}
+
+/* T = 0: modes at rest; T > 0: Gibbs state in the paper's convention,
+ * sqrt(M) w Q / sqrt(2) and P / sqrt(2M) normal with variance T (mean mode
+ * energy 2T, i.e. the canonical temperature is 2T; docs/modal.md).  The COM
+ * is not thermalised: P0 = -M v exactly. */
+static int mod_init_state(const struct di_body *b, const struct di_init *ini,
+                          struct di_state *s, struct di_rng *rng, struct di_error *err)
+{
+  const struct di_modal *m = MOD(b);
+  if (ini->temperature > 0.0 && !rng) return DI_FAIL(err, DI_EINVAL, "a temperature > 0 needs a random stream");
+  memset(s->q, 0, sizeof(double) * b->n);
+  memset(s->p, 0, sizeof(double) * b->n);
+  if (ini->temperature > 0.0) {
+    const double a = sqrt(2.0 * ini->temperature);
+    for (int j = 0; j < m->N; j++) {
+      s->q[1 + j] = a * di_rng_normal(rng) / m->omega[j];
+      s->p[1 + j] = a * di_rng_normal(rng);
+    }
+  }
+  /* place the lowest rim point at y_gap */
+  s->q[0] = 0.0;
+  struct di_wall w;
+  mod_wall(b, s->q, &w);
+  s->q[0] = ini->y_gap - w.ymin;
+  s->p[0] = -ini->v;
+  s->t = 0.0;
+  s->f_valid = 0;
+  s->force_evals = 0;
+  return DI_OK;
+}
+
+static void mod_free(struct di_body *b) { di_modal_free((struct di_modal *)b); }
+
+const struct di_model di_model_modal = {
+  .name = "modal",
+  .doc = "model B: continuum disk in free-vibration modes (Gerl & Zippelius 1999)",
+  .work_size = mod_work_size,
+  .free = mod_free,
+  .init_state = mod_init_state,
+  .flow0 = mod_flow0,
+  .force = mod_force,
+  .deriv = mod_deriv,
+  .energy = mod_energy,
+  .wall = mod_wall,
+  .com = mod_com,
+  .defects = NULL,
+};
