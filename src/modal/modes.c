@@ -220,8 +220,8 @@ static int mode_fill(struct di_mode *md, double sigma)
     ur = -ur;
     up = -up;
   }
-  md->C = ur;
-  md->S = up;
+  md->C = ur + 0.0;   /* + 0.0: no negative zeros in the tables */
+  md->S = up + 0.0;
   return 0;
 }
 
