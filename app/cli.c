@@ -207,6 +207,9 @@ void cli_impact_opts(struct cli *c, const struct di_body_params *bp, struct di_i
     cli_bad(c, "--integrator: '%s' is not accepted; expected %s", iname, di_scheme_names());
     o->scheme = di_scheme_find("rk4");
   }
+  /* rkn4 assumes H0 = p^2/2m (pure drift); model B's H0 holds the mode springs. */
+  if (!lattice && strcmp(o->scheme->name, "rkn4") == 0)
+    cli_bad(c, "--integrator: rkn4 is valid only when H0 is purely kinetic (model A); for --model modal use sym4, bm4, verlet or rk4");
   double dt0 = lattice ? o->scheme->dt_default_lattice : o->scheme->dt_default_modal;
   o->dt = cli_num(c, "dt", dt0, 0.0, 0, 10.0, lattice ? "a positive time step in sqrt(m/kappa), at most 10" : "a positive time step in R/c, at most 10");
   o->temperature = cli_num(c, "temperature", 0.0, 0.0, 1, 1e3, "a temperature >= 0 (m c^2 for model A, M c^2 for model B)");
