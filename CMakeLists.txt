@@ -27,6 +27,9 @@ find_package(OpenMP REQUIRED COMPONENTS C)
 find_library(LAPACKE_LIB lapacke REQUIRED)
 find_package(LAPACK REQUIRED)
 find_library(M_LIB m)
+# OpenBLAS is the CBLAS for GSL and for model B (cblas_dgemv): link libgsl without
+# libgslcblas (GSL::gsl would pull it in and shadow OpenBLAS's cblas_*).
+find_library(OPENBLAS_LIB openblas REQUIRED)
 
 # Version and git hash, regenerated at every build (provenance of every output).
 add_custom_target(di_version ALL
@@ -39,7 +42,8 @@ add_library(diskimpact ${DI_LIB_SOURCES})
 add_dependencies(diskimpact di_version)
 target_include_directories(diskimpact PUBLIC ${CMAKE_SOURCE_DIR}/include
                                       PRIVATE ${CMAKE_BINARY_DIR}/generated ${CMAKE_SOURCE_DIR}/src)
-target_link_libraries(diskimpact PUBLIC GSL::gsl OpenMP::OpenMP_C ${LAPACKE_LIB} ${LAPACK_LIBRARIES} ${M_LIB})
+target_include_directories(diskimpact PUBLIC ${GSL_INCLUDE_DIRS})
+target_link_libraries(diskimpact PUBLIC ${GSL_LIBRARY} ${OPENBLAS_LIB} OpenMP::OpenMP_C ${LAPACKE_LIB} ${LAPACK_LIBRARIES} ${M_LIB})
 
 file(GLOB DI_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/*.c)
 add_executable(diskimpact_cli ${DI_APP_SOURCES})
