@@ -30,7 +30,7 @@ static void run(const struct di_scheme *sc, double dt, double T, double *q_out, 
     double E = b->model->energy(b, s.q, s.p, s.work);
     if (fabs(E - E0) / E0 > de) de = fabs(E - E0) / E0;
   }
-  memcpy(q_out, s.q, sizeof(double) * 2 * b->n);  /* q then p (contiguous up to padding) */
+  memcpy(q_out, s.q, sizeof(double) * b->n);  /* q and p are separate padded arrays */
   memcpy(q_out + b->n, s.p, sizeof(double) * b->n);
   if (maxde) *maxde = de;
   di_stepper_free(&st);

@@ -75,7 +75,8 @@ int main(void)
     di_rng_init(&rng, 7, 0);
     struct di_init ini = { .v = 0.1, .y_gap = 5.0, .temperature = 1e-4 };
     b->model->init_state(b, &ini, &s0, &rng, &err);
-    memcpy(s1.q, s0.q, sizeof(double) * 2 * b->n);
+    memcpy(s1.q, s0.q, sizeof(double) * b->n);   /* q and p are separate padded arrays */
+    memcpy(s1.p, s0.p, sizeof(double) * b->n);
     b->model->flow0(b, 1.0, s1.q, s1.p);
     run_to(b, &s0, "rk4", 2.5e-4, 1.0, &s2);
     double scale = 0.0;
@@ -83,7 +84,8 @@ int main(void)
     test_true(state_dist(b, &s1, &s2) < 1e-9 * sqrt(scale), "exact flow0 over t = 1 equals RK4 (dt 2.5e-4) on the full field, no contact");
     printf("  |flow0 - rk4| = %.3g (state norm %.3g)\n", state_dist(b, &s1, &s2), sqrt(scale));
     /* and flow0 composes: two half flows = one flow */
-    memcpy(s2.q, s0.q, sizeof(double) * 2 * b->n);
+    memcpy(s2.q, s0.q, sizeof(double) * b->n);
+    memcpy(s2.p, s0.p, sizeof(double) * b->n);
     b->model->flow0(b, 0.5, s2.q, s2.p);
     b->model->flow0(b, 0.5, s2.q, s2.p);
     test_true(state_dist(b, &s1, &s2) < 1e-13 * sqrt(scale), "flow0(1/2) o flow0(1/2) = flow0(1)");
