@@ -2,6 +2,8 @@
 #include "cli.h"
 
 #include <ctype.h>
+#include <errno.h>
+#include <stdlib.h>
 #include <math.h>
 #include <stdarg.h>
 #include <string.h>
@@ -39,12 +41,108 @@ static void print_help(const char *cmd, const struct cli_opt *opts, const char *
     snprintf(left, sizeof left, "--%s%s%s", opts[i].name, opts[i].arg ? " " : "", opts[i].arg ? opts[i].arg : "");
     printf("  %-30s %s\n", left, opts[i].help);
   }
+  printf("  %-30s %s\n", "--config FILE", "read options from FILE: lines 'name = value' (the command line wins)");
   printf("  %-30s %s\n", "--help", "this text");
+}
+
+/* Values read from --config files stay alive until exit (reachable, so not
+ * a leak): the option table points into them. */
+static char *config_text;
+static char *config_vals[CLI_MAXOPT];
+static int config_from_file[CLI_MAXOPT];
+static int config_line[CLI_MAXOPT];
+static const char *config_path;
+
+/* " (--config FILE:LINE)" when the option's value came from the options file. */
+static const char *origin(const struct cli *c, const char *name)
+{
+  static char buf[300];
+  int k = opt_index(c, name);
+  if (k < 0 || !config_vals[k] || c->val[k] != config_vals[k]) return "";
+  snprintf(buf, sizeof buf, " (--config %.256s:%d)", config_path, config_line[k]);
+  return buf;
+}
+
+struct config_ctx {
+  struct cli *c;
+  const char *path;
+};
+
+static int config_entry(void *vp, const char *key, const char *val, int line, struct di_error *err)
+{
+  struct config_ctx *x = vp;
+  struct cli *c = x->c;
+  if (key[0] == '-' && key[1] == '-') key += 2;
+  if (strcmp(key, "config") == 0)
+    return DI_FAIL(err, DI_EINVAL, "--config %s:%d: an options file cannot name another options file", x->path, line);
+  int k = opt_index(c, key);
+  if (k < 0)
+    return DI_FAIL(err, DI_EINVAL, "--config %s:%d: unknown option '%s' for '%s' (see 'diskimpact %s --help')", x->path,
+                   line, key, c->cmd, c->cmd);
+  if (config_from_file[k])
+    return DI_FAIL(err, DI_EINVAL, "--config %s:%d: option '%s' given twice in the file", x->path, line, key);
+  config_from_file[k] = 1;
+  if (!c->opts[k].arg) {
+    if (*val && strcmp(val, "true") && strcmp(val, "yes") && strcmp(val, "1") && strcmp(val, "false") &&
+        strcmp(val, "no") && strcmp(val, "0"))
+      return DI_FAIL(err, DI_EINVAL, "--config %s:%d: '%s' is a flag; write '%s', '%s = true' or '%s = false'", x->path,
+                     line, key, key, key, key);
+    int on = !*val || !strcmp(val, "true") || !strcmp(val, "yes") || !strcmp(val, "1");
+    if (!c->val[k] && on) c->val[k] = "1";
+    return DI_OK;
+  }
+  if (!*val)
+    return DI_FAIL(err, DI_EINVAL, "--config %s:%d: '%s' needs a value: '%s = %s'", x->path, line, key, key, c->opts[k].arg);
+  if (c->val[k]) return DI_OK;   /* the command line wins */
+  config_line[k] = line;
+  config_path = x->path;
+  config_vals[k] = strdup(val);
+  if (!config_vals[k]) return DI_FAIL(err, DI_ENOMEM, "out of memory");
+  c->val[k] = config_vals[k];
+  return DI_OK;
+}
+
+/* Read --config FILE into the unset options. */
+static int read_config(struct cli *c, const char *path)
+{
+  FILE *fp = fopen(path, "rb");
+  if (!fp) {
+    cli_bad(c, "--config: cannot read '%s': %s", path, strerror(errno));
+    return cli_fail(c);
+  }
+  size_t cap = 1 << 16, n = 0;
+  char *buf = malloc(cap);
+  size_t got;
+  while (buf && (got = fread(buf + n, 1, cap - n, fp)) > 0) {
+    n += got;
+    if (n == cap) {
+      if (cap >= (2u << 20)) break;
+      char *nb = realloc(buf, cap *= 2);
+      if (!nb) { free(buf); buf = NULL; }
+      else buf = nb;
+    }
+  }
+  fclose(fp);
+  if (!buf) {
+    cli_bad(c, "--config: out of memory reading '%s'", path);
+    return cli_fail(c);
+  }
+  free(config_text);
+  config_text = buf;
+  struct config_ctx x = { c, path };
+  struct di_error err = { 0 };
+  if (di_config_parse(path, buf, n, config_entry, &x, &err)) {
+    if (strncmp(err.msg, "--config", 8) == 0) cli_bad(c, "%s", err.msg);
+    else cli_bad(c, "--config %.480s", err.msg);
+    return cli_fail(c);
+  }
+  return 0;
 }
 
 int cli_parse(struct cli *c, const char *cmd, const struct cli_opt *opts, const char *usage,
               int argc, char **argv, int first)
 {
+  const char *config = NULL;
   memset(c, 0, sizeof *c);
   c->cmd = cmd;
   c->opts = opts;
@@ -66,6 +164,18 @@ int cli_parse(struct cli *c, const char *cmd, const struct cli_opt *opts, const 
     if (len >= sizeof name) len = sizeof name - 1;
     memcpy(name, a + 2, len);
     name[len] = '\0';
+    if (strcmp(name, "config") == 0) {   /* every command takes an options file */
+      if (config) {
+        cli_bad(c, "option --config given twice");
+        return cli_fail(c);
+      }
+      config = eq ? eq + 1 : (i + 1 < argc ? argv[++i] : NULL);
+      if (!config || !*config) {
+        cli_bad(c, "--config needs a value: --config FILE (lines 'key = value')");
+        return cli_fail(c);
+      }
+      continue;
+    }
     int k = opt_index(c, name);
     if (k < 0) {
       cli_bad(c, "unknown option '--%s' (see 'diskimpact %s --help')", name, cmd);
@@ -91,6 +201,7 @@ int cli_parse(struct cli *c, const char *cmd, const struct cli_opt *opts, const 
       c->val[k] = argv[++i];
     }
   }
+  if (config) return read_config(c, config);
   return 0;
 }
 
@@ -113,7 +224,7 @@ double cli_num(struct cli *c, const char *name, double def, double lo, int lo_in
   if (!s) return def;
   double v;
   if (di_parse_double(s, &v) || !(lo_incl ? v >= lo : v > lo) || !(v <= hi)) {
-    cli_bad(c, "--%s: '%s' is not accepted; expected %s", name, s, form);
+    cli_bad(c, "--%s: '%s' is not accepted; expected %s%s", name, s, form, origin(c, name));
     return def;
   }
   return v;
@@ -125,7 +236,7 @@ long cli_int(struct cli *c, const char *name, long def, long lo, long hi)
   if (!s) return def;
   long v;
   if (di_parse_long(s, lo, hi, &v)) {
-    cli_bad(c, "--%s: '%s' is not accepted; expected a whole number from %ld to %ld", name, s, lo, hi);
+    cli_bad(c, "--%s: '%s' is not accepted; expected a whole number from %ld to %ld%s", name, s, lo, hi, origin(c, name));
     return def;
   }
   return v;
@@ -137,7 +248,7 @@ uint64_t cli_u64(struct cli *c, const char *name, uint64_t def)
   if (!s) return def;
   uint64_t v;
   if (di_parse_u64(s, &v)) {
-    cli_bad(c, "--%s: '%s' is not accepted; expected a whole number from 0 to 18446744073709551615", name, s);
+    cli_bad(c, "--%s: '%s' is not accepted; expected a whole number from 0 to 18446744073709551615%s", name, s, origin(c, name));
     return def;
   }
   return v;

@@ -4,6 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <gsl/gsl_statistics_double.h>
@@ -12,6 +13,7 @@
 #include "commands.h"
 #include "diskimpact/io.h"
 #include "diskimpact/sweep.h"
+#include "sweep_mpi.h"
 
 static const struct cli_opt sweep_opts[] = {
   { "v", "LIST", "impact speeds in c: 0.1 | 0.01,0.02 | 0.01:0.3:20 | 0.005:0.3:12:log (required)" },
@@ -22,15 +24,38 @@ static const struct cli_opt sweep_opts[] = {
   CLI_RUN_OPTS,
   { "out", "F.csv", "per-task table (F.csv) and per-velocity summary (F.summary.csv)" },
   { "threads", "K", "OpenMP threads (default: all cores)" },
+  { "journal", "FILE", "record each finished task in FILE (fsync'd); rerunning the same command resumes" },
+  { "histogram", "F.csv", "distribution of e per speed (bins between that speed's min and max e)" },
+  { "bins", "K", "histogram bins (default 20)" },
   { "quiet", NULL, "no progress on stderr" },
   { NULL, NULL, NULL },
 };
 
 struct progress {
-  int total, done;
+  int total, done, resumed;
   double t0;
   int show;
+  struct di_journal *journal;  /* NULL without --journal */
+  int journal_rc;              /* first journal error */
+  struct di_error journal_err;
 };
+
+/* SIGINT/SIGTERM: the first one stops the sweep after the tasks in flight
+ * (journal flushed, partial tables written, exit status 6); a second one exits
+ * at once (journal records are fsync'd, output files are temporaries). */
+static volatile sig_atomic_t g_stop;
+
+static void on_signal(int sig)
+{
+  if (g_stop) _exit(128 + sig);
+  g_stop = sig;
+}
+
+static int stop_requested(void *ctx)
+{
+  const struct progress *p = ctx;
+  return g_stop != 0 || p->journal_rc != 0;
+}
 
 static double now_s(void)
 {
@@ -43,11 +68,12 @@ static void on_task(void *ctx, int k, const struct di_sweep_row *row)
 {
   struct progress *p = ctx;
   p->done++;
+  if (p->journal && !p->journal_rc) p->journal_rc = di_journal_append(p->journal, k, row, &p->journal_err);
   if (!p->show) return;
   double el = now_s() - p->t0, rate = p->done / (el > 0 ? el : 1e-9);
-  fprintf(stderr, "\rsweep: %d/%d tasks, %.2f tasks/s, ETA %.0f s   ", p->done, p->total, rate,
-          (p->total - p->done) / rate);
-  if (p->done == p->total) fputc('\n', stderr);
+  fprintf(stderr, "\rsweep: %d/%d tasks, %.2f tasks/s, ETA %.0f s   ", p->done + p->resumed, p->total, rate,
+          (p->total - p->done - p->resumed) / rate);
+  if (p->done + p->resumed == p->total) fputc('\n', stderr);
 }
 
 static void write_header(FILE *fp, struct cli *c, const struct di_sweep_spec *s, const struct di_body *b)
@@ -71,6 +97,117 @@ static void write_header(FILE *fp, struct cli *c, const struct di_sweep_spec *s,
   fprintf(fp, "# units: v in c, contact_time in R/c, peak_force in M c^2/R, max_compression in R, theta in degrees\n");
 }
 
+/* Output name with the .csv suffix replaced by `suffix`. */
+static char *derived_path(const char *out, const char *suffix)
+{
+  size_t len = strlen(out) + strlen(suffix) + 1;
+  char *p = malloc(len);
+  if (!p) return NULL;
+  const char *dot = strrchr(out, '.');
+  int stem = (dot && strcmp(dot, ".csv") == 0) ? (int)(dot - out) : (int)strlen(out);
+  snprintf(p, len, "%.*s%s", stem, out, suffix);
+  return p;
+}
+
+struct tables {
+  const struct di_sweep_spec *s;
+  const struct di_sweep_row *rows;
+  const double *v, *theta;        /* internal units / radians */
+  const struct di_body *b0;
+  struct cli *c;
+  int done, total;                /* tasks complete / all */
+};
+
+static void partial_marker(FILE *fp, const struct tables *t)
+{
+  if (t->done < t->total)
+    fprintf(fp, "# PARTIAL: %d of %d tasks complete (interrupted); rerun the same command with the same --journal to finish\n",
+            t->done, t->total);
+}
+
+static void write_rows(FILE *fp, const struct tables *t)
+{
+  const struct di_body *b0 = t->b0;
+  const double tu = b0->radius / b0->c, fu = b0->mass * b0->c * b0->c / b0->radius;
+  fprintf(fp, "task,v,theta,sample,status,e,contact_time,energy_error,steps,force_evals,plastic_flips,v_in,v_out,peak_force,max_compression\n");
+  for (int k = 0; k < t->total; k++) {
+    const struct di_sweep_row *r = &t->rows[k];
+    if (!r->done) continue;
+    fprintf(fp, "%d,%.17g,%.17g,%d,", k, t->v[r->iv] / b0->c, t->theta[r->itheta] * 180.0 / M_PI, r->sample);
+    if (r->status) {
+      fprintf(fp, "%s,,,,,,,,,,\n", r->status == DI_ENUMERIC ? "numeric_failure" : "error");
+      continue;
+    }
+    const struct di_impact_result *x = &r->res;
+    fprintf(fp, "ok,%.17g,%.17g,%.17g,%zu,%zu,%d,%.17g,%.17g,%.17g,%.17g\n", x->e, x->contact_time / tu,
+            x->energy_error, x->steps, x->force_evals, x->defects, x->v_in / b0->c, x->v_out / b0->c,
+            x->peak_force / fu, x->max_h / b0->radius);
+  }
+}
+
+/* Per-velocity statistics (sample standard deviation, n - 1) to stdout and fs
+ * (if open); histogram to fh (if open). Returns the number of failed tasks. */
+static int write_summary(FILE *fs, FILE *fh, int bins, const struct tables *t, double elapsed)
+{
+  const struct di_sweep_spec *s = t->s;
+  const struct di_body *b0 = t->b0;
+  const double tu = b0->radius / b0->c;
+  const int per = s->ntheta * s->samples;
+  double *ev = malloc(sizeof(double) * (size_t)per), *tv = malloc(sizeof(double) * (size_t)per);
+  long *cnt = calloc((size_t)bins, sizeof(long));
+  int nfail = 0;
+  printf("# %s, %s, %d orientations x %d samples per speed, %.2f s%s\n", b0->model->name, s->impact.scheme->name,
+         s->ntheta, s->samples, elapsed, t->done < t->total ? " (PARTIAL: interrupted)" : "");
+  printf("%-10s %-6s %-16s %-12s %-14s\n", "v/c", "n", "e_mean", "e_std", "tau (R/c)");
+  if (fs) fprintf(fs, "v,n,n_failed,n_missing,e_mean,e_std,e_sem,frac_e_gt_1,contact_time_mean,contact_time_std,plastic_flips_mean\n");
+  if (fh) fprintf(fh, "v,bin,e_lo,e_hi,count,density\n");
+  for (int iv = 0; iv < s->nv; iv++) {
+    int n = 0, nf = 0, nmiss = 0, gt1 = 0;
+    double flips = 0;
+    for (int j = 0; j < per; j++) {
+      const struct di_sweep_row *r = &t->rows[iv * per + j];
+      if (!r->done) { nmiss++; continue; }
+      if (r->status) { nf++; continue; }
+      ev[n] = r->res.e;
+      tv[n] = r->res.contact_time / tu;
+      gt1 += r->res.e > 1.0;
+      flips += r->res.defects;
+      n++;
+    }
+    nfail += nf;
+    const double vv = t->v[iv] / b0->c;
+    double em = n ? gsl_stats_mean(ev, 1, n) : 0, es = n > 1 ? gsl_stats_sd_m(ev, 1, n, em) : 0;
+    double tm = n ? gsl_stats_mean(tv, 1, n) : 0, ts = n > 1 ? gsl_stats_sd_m(tv, 1, n, tm) : 0;
+    if (n) printf("%-10.6g %-6d %-16.12f %-12.4g %-14.8g\n", vv, n, em, es, tm);
+    else printf("%-10.6g %-6d %-16s %-12s %-14s\n", vv, 0, nmiss ? "not run" : "failed", "", "");
+    if (fs) {
+      if (n)
+        fprintf(fs, "%.17g,%d,%d,%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", vv, n, nf, nmiss, em, es,
+                n > 1 ? es / sqrt(n) : 0.0, (double)gt1 / n, tm, ts, flips / n);
+      else
+        fprintf(fs, "%.17g,0,%d,%d,,,,,,,\n", vv, nf, nmiss);
+    }
+    if (fh && n) {
+      double lo = ev[0], hi = ev[0];
+      for (int i = 1; i < n; i++) { lo = fmin(lo, ev[i]); hi = fmax(hi, ev[i]); }
+      int nb = hi > lo ? bins : 1;
+      double w = hi > lo ? (hi - lo) / nb : 0.0;
+      memset(cnt, 0, sizeof(long) * (size_t)bins);
+      for (int i = 0; i < n; i++) {
+        int b = w > 0 ? (int)((ev[i] - lo) / w) : 0;
+        cnt[b < nb ? b : nb - 1]++;
+      }
+      for (int b = 0; b < nb; b++)
+        fprintf(fh, "%.17g,%d,%.17g,%.17g,%ld,%.17g\n", vv, b, lo + b * w, b + 1 < nb ? lo + (b + 1) * w : hi, cnt[b],
+                w > 0 ? cnt[b] / (n * w) : (double)cnt[b] / n);
+    }
+  }
+  free(ev);
+  free(tv);
+  free(cnt);
+  return nfail;
+}
+
 int cmd_sweep(int argc, char **argv)
 {
   struct cli c;
@@ -91,7 +228,10 @@ int cmd_sweep(int argc, char **argv)
   if (!lattice && cli_has(&c, "orientations") && nor != 1) cli_bad(&c, "--orientations applies to --model lattice only (model B is isotropic)");
   s.samples = (int)cli_int(&c, "samples", 1, 1, 1000000);
   s.threads = (int)cli_int(&c, "threads", 0, 1, 1024);
-  const char *out = cli_str(&c, "out", NULL);
+  const char *out = cli_str(&c, "out", NULL), *jpath = cli_str(&c, "journal", NULL), *hist = cli_str(&c, "histogram", NULL);
+  int bins = (int)cli_int(&c, "bins", 20, 1, 100000);
+  if (cli_has(&c, "bins") && !hist) cli_bad(&c, "--bins goes with --histogram F.csv");
+  if (!c.rc && (long)nv * nor * s.samples > 100000000L) cli_bad(&c, "--v x --orientations x --samples is more than 1e8 tasks");
   if (c.rc) {
     free(v);
     return cli_fail(&c);
@@ -107,103 +247,96 @@ int cmd_sweep(int argc, char **argv)
 
   struct di_body **bodies = NULL;
   struct di_sweep_row *rows = NULL;
-  struct di_outfile fo = { 0 }, fs = { 0 };
+  struct di_outfile fo = { 0 }, fs = { 0 }, fh = { 0 };
   char *sumpath = NULL;
+  struct progress pg = { .t0 = now_s(), .show = isatty(2) && !cli_has(&c, "quiet") };
+  struct sweep_mpi mpi = { 0 };
+  if ((rc = sweep_mpi_init(&mpi, &err))) goto fail;
   if ((rc = di_sweep_bodies(&s, &bodies, &err))) goto fail;
   const int nt = di_sweep_ntasks(&s);
+  pg.total = nt;
   rows = calloc((size_t)nt, sizeof *rows);
   if (!rows) { rc = DI_FAIL(&err, DI_ENOMEM, "out of memory for %d tasks", nt); goto fail; }
   for (int i = 0; i < nv; i++) v[i] *= bodies[0]->c;
+  if (jpath && mpi.rank == 0 && (rc = di_journal_open(jpath, &s, rows, &pg.journal, &pg.resumed, &err))) goto fail;
+  if (pg.resumed && pg.show) fprintf(stderr, "sweep: resuming, %d of %d tasks read from %s\n", pg.resumed, nt, jpath);
 
-  struct progress pg = { .total = nt, .t0 = now_s(), .show = isatty(2) && !cli_has(&c, "quiet") };
-  rc = di_sweep_run(&s, bodies, rows, on_task, &pg, NULL, &err);
-  if (rc) goto fail;
+  struct sigaction sa;
+  memset(&sa, 0, sizeof sa);
+  sa.sa_handler = on_signal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, NULL);
+  sigaction(SIGTERM, &sa, NULL);
+
+  if (mpi.size > 1)
+    rc = sweep_mpi_run(&mpi, &s, bodies, rows, on_task, &pg, stop_requested, &err);
+  else
+    rc = di_sweep_run(&s, bodies, rows, on_task, &pg, stop_requested, &err);
+  if (rc && rc != DI_EINTR) goto fail;
+  if (pg.journal_rc) {
+    err = pg.journal_err;
+    rc = pg.journal_rc;
+    goto fail;
+  }
   double elapsed = now_s() - pg.t0;
+  if (mpi.rank != 0) goto done;   /* rank 0 writes everything */
 
-  const struct di_body *b0 = bodies[0];
-  const double tu = b0->radius / b0->c, fu = b0->mass * b0->c * b0->c / b0->radius;
-  int nfail = 0;
+  int ndone = 0;
+  for (int k = 0; k < nt; k++) ndone += rows[k].done;
+  struct tables t = { .s = &s, .rows = rows, .v = v, .theta = theta, .b0 = bodies[0], .c = &c, .done = ndone, .total = nt };
   if (out) {
     if ((rc = di_outfile_open(&fo, out, &err))) goto fail;
-    write_header(fo.fp, &c, &s, b0);
-    fprintf(fo.fp, "task,v,theta,sample,status,e,contact_time,energy_error,steps,force_evals,plastic_flips,v_in,v_out,peak_force,max_compression\n");
-    for (int k = 0; k < nt; k++) {
-      const struct di_sweep_row *r = &rows[k];
-      fprintf(fo.fp, "%d,%.17g,%.17g,%d,", k, v[r->iv] / b0->c, theta[r->itheta] * 180.0 / M_PI, r->sample);
-      if (r->status) {
-        fprintf(fo.fp, "%s,,,,,,,,,,\n", r->status == DI_ENUMERIC ? "numeric_failure" : "error");
-        continue;
-      }
-      const struct di_impact_result *x = &r->res;
-      fprintf(fo.fp, "ok,%.17g,%.17g,%.17g,%zu,%zu,%d,%.17g,%.17g,%.17g,%.17g\n", x->e, x->contact_time / tu,
-              x->energy_error, x->steps, x->force_evals, x->defects, x->v_in / b0->c, x->v_out / b0->c,
-              x->peak_force / fu, x->max_h / b0->radius);
-    }
-    size_t len = strlen(out) + 16;
-    sumpath = malloc(len);
-    const char *dot = strrchr(out, '.');
-    int stem = (dot && strcmp(dot, ".csv") == 0) ? (int)(dot - out) : (int)strlen(out);
-    snprintf(sumpath, len, "%.*s.summary.csv", stem, out);
+    write_header(fo.fp, &c, &s, bodies[0]);
+    partial_marker(fo.fp, &t);
+    write_rows(fo.fp, &t);
+    if (!(sumpath = derived_path(out, ".summary.csv"))) { rc = DI_FAIL(&err, DI_ENOMEM, "out of memory"); goto fail; }
     if ((rc = di_outfile_open(&fs, sumpath, &err))) goto fail;
-    write_header(fs.fp, &c, &s, b0);
-    fprintf(fs.fp, "v,n,n_failed,e_mean,e_std,e_sem,frac_e_gt_1,contact_time_mean,contact_time_std,plastic_flips_mean\n");
+    write_header(fs.fp, &c, &s, bodies[0]);
+    partial_marker(fs.fp, &t);
   }
-  /* Per-velocity statistics (sample standard deviation, n - 1). */
-  double *ev = malloc(sizeof(double) * (size_t)(s.ntheta * s.samples));
-  double *tv = malloc(sizeof(double) * (size_t)(s.ntheta * s.samples));
-  printf("# %s, %s, %d orientations x %d samples per speed, %.2f s\n", b0->model->name, s.impact.scheme->name, s.ntheta,
-         s.samples, elapsed);
-  printf("%-10s %-6s %-16s %-12s %-14s\n", "v/c", "n", "e_mean", "e_std", "tau (R/c)");
-  for (int iv = 0; iv < nv; iv++) {
-    int n = 0, nf = 0, gt1 = 0;
-    double flips = 0;
-    for (int j = 0; j < s.ntheta * s.samples; j++) {
-      const struct di_sweep_row *r = &rows[iv * s.ntheta * s.samples + j];
-      if (r->status) { nf++; continue; }
-      ev[n] = r->res.e;
-      tv[n] = r->res.contact_time / tu;
-      gt1 += r->res.e > 1.0;
-      flips += r->res.defects;
-      n++;
-    }
-    nfail += nf;
-    double em = n ? gsl_stats_mean(ev, 1, n) : 0, es = n > 1 ? gsl_stats_sd_m(ev, 1, n, em) : 0;
-    double tm = n ? gsl_stats_mean(tv, 1, n) : 0, ts = n > 1 ? gsl_stats_sd_m(tv, 1, n, tm) : 0;
-    if (n) printf("%-10.6g %-6d %-16.12f %-12.4g %-14.8g\n", v[iv] / b0->c, n, em, es, tm);
-    else printf("%-10.6g %-6d %-16s %-12s %-14s\n", v[iv] / b0->c, 0, "failed", "", "");
-    if (fs.fp) {
-      if (n)
-        fprintf(fs.fp, "%.17g,%d,%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", v[iv] / b0->c, n, nf, em, es,
-                n > 1 ? es / sqrt(n) : 0.0, (double)gt1 / n, tm, ts, flips / n);
-      else
-        fprintf(fs.fp, "%.17g,0,%d,,,,,,,\n", v[iv] / b0->c, nf);
-    }
+  if (hist) {
+    if ((rc = di_outfile_open(&fh, hist, &err))) goto fail;
+    write_header(fh.fp, &c, &s, bodies[0]);
+    partial_marker(fh.fp, &t);
+    fprintf(fh.fp, "# histogram of e per speed: %d bins from that speed's min to max e; density = count/(n width)\n", bins);
   }
-  free(ev);
-  free(tv);
-  if ((rc = di_outfile_commit(&fo, &err)) || (rc = di_outfile_commit(&fs, &err))) goto fail;
-  if (nfail) {
+  int nfail = write_summary(fs.fp, fh.fp, bins, &t, elapsed);
+  if ((rc = di_outfile_commit(&fo, &err)) || (rc = di_outfile_commit(&fs, &err)) || (rc = di_outfile_commit(&fh, &err)))
+    goto fail;
+  rc = 0;
+  if (ndone < nt) {
+    fprintf(stderr, "diskimpact sweep: interrupted by signal %d: %d of %d tasks complete%s\n", (int)g_stop, ndone, nt,
+            jpath ? "; rerun the same command to resume from the journal" : "; add --journal FILE to be able to resume");
+    rc = EXIT_INTERRUPTED;
+  } else if (nfail) {
     for (int k = 0; k < nt; k++)
       if (rows[k].status) {
         fprintf(stderr, "diskimpact sweep: %d of %d tasks failed; first (task %d, v = %g): %s\n", nfail, nt, k,
-                v[rows[k].iv] / b0->c, rows[k].msg);
+                v[rows[k].iv] / bodies[0]->c, rows[k].msg);
         break;
       }
     rc = EXIT_NUMERIC;
   }
+done:
+  di_journal_close(pg.journal);
   free(sumpath);
   free(rows);
   di_sweep_bodies_free(&s, bodies);
   free(v);
   free(theta);
+  sweep_mpi_finalize(&mpi);
   return rc;
 fail:
   di_outfile_abort(&fo);
   di_outfile_abort(&fs);
+  di_outfile_abort(&fh);
+  di_journal_close(pg.journal);
   free(sumpath);
   free(rows);
   di_sweep_bodies_free(&s, bodies);
   free(v);
   free(theta);
-  return cli_report("sweep", &err);
+  int ex = mpi.rank == 0 ? cli_report("sweep", &err) : (err.code == DI_EINVAL ? EXIT_BADINPUT : err.code);
+  sweep_mpi_finalize(&mpi);
+  return ex;
 }

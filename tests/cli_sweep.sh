@@ -24,7 +24,7 @@ desc="3 speeds x 3 orientations x 2 samples = 18 rows + header"; ok [ "$rows" -e
 desc="no failed task"; ok [ "$(grep -v '^#' "$tmp/a.csv" | tail -n +2 | cut -d, -f5 | sort -u)" = ok ]
 # summary mean of e for v = 0.1 equals the mean of its rows
 mean_rows=$(grep -v '^#' "$tmp/a.csv" | awk -F, 'NR > 1 && $2 == 0.10000000000000001 { s += $6; n++ } END { printf "%.12f", s / n }')
-mean_sum=$(grep -v '^#' "$tmp/a.summary.csv" | awk -F, 'NR > 1 && $1 == 0.10000000000000001 { printf "%.12f", $4 }')
+mean_sum=$(grep -v '^#' "$tmp/a.summary.csv" | awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "e_mean") c = i } NR > 1 && $1 == 0.10000000000000001 { printf "%.12f", $c }')
 desc="summary mean ($mean_sum) = mean of task rows ($mean_rows)"; ok [ "$mean_rows" = "$mean_sum" ]
 # a different seed changes the thermal samples (so the identity above is not vacuous)
 args8=(sweep --v 0.05,0.1,0.2 --radius 5 --orientations 3 --samples 2 --temperature 1e-4 --seed 8 --integrator sym4 --quiet)

@@ -33,6 +33,15 @@ int di_outfile_commit(struct di_outfile *o, struct di_error *err);
 /* Close and remove the temporary (no-op when not open). */
 void di_outfile_abort(struct di_outfile *o);
 
+/* Options file: lines "key = value" (or a bare "key" for a flag), '#' starts
+ * a comment, blank lines are skipped; keys are option names without "--".
+ * text need not be NUL-terminated. cb(ctx, key, value, line) is called for
+ * each entry (value "" for a bare key); a nonzero return stops the parse with
+ * that status (cb sets err). Syntax errors give DI_EINVAL naming the line. */
+int di_config_parse(const char *name, const char *text, size_t len,
+                    int (*cb)(void *ctx, const char *key, const char *val, int line, struct di_error *err),
+                    void *ctx, struct di_error *err);
+
 /* Version and git hash of this build. */
 const char *di_version(void);
 const char *di_git_hash(void);

@@ -6,6 +6,8 @@
 #define DISKIMPACT_SWEEP_H
 
 #include "diskimpact/body.h"
+#include <stdint.h>
+
 #include "diskimpact/impact.h"
 
 struct di_sweep_spec {
@@ -35,12 +37,48 @@ void di_sweep_task(const struct di_sweep_spec *s, int k, int *iv, int *itheta, i
 int di_sweep_bodies(const struct di_sweep_spec *s, struct di_body ***bodies, struct di_error *err);
 void di_sweep_bodies_free(const struct di_sweep_spec *s, struct di_body **bodies);
 
-/* Run every task k with rows[k].done == 0 (OpenMP, dynamic schedule).
- * progress(ctx, k, ndone) is called (serialised) after each task. Task
- * failures are recorded per row; returns DI_EINTR if cancel() stopped it. */
+/* Run task k into *row (fills iv, itheta, sample, status, res, msg; done = 1). */
+void di_sweep_task_run(const struct di_sweep_spec *s, struct di_body *const *bodies, int k,
+                       struct di_sweep_row *row);
+
+/* Where a worker thread gets its tasks and sends its results.  next() returns
+ * the next task index or -1 when there is none left (or the run is being
+ * stopped); it must be thread-safe.  done() receives each finished task and is
+ * called inside a critical section (one thread at a time).  The local source
+ * below walks a todo list; the MPI sweep (app/sweep_mpi.c) supplies one that
+ * asks rank 0. */
+struct di_sweep_source {
+  int (*next)(void *ctx);
+  void (*done)(void *ctx, int k, struct di_sweep_row *row);
+  void *ctx;
+};
+/* Run tasks from src on `threads` OpenMP threads (0 = default) until next() says -1. */
+void di_sweep_run_source(const struct di_sweep_spec *s, struct di_body *const *bodies,
+                         const struct di_sweep_source *src, int threads);
+
+/* Run every task k with rows[k].done == 0 (OpenMP, dynamic). progress(ctx, k,
+ * row) is called, serialised, after each task. Task failures are recorded per
+ * row. If stop() becomes nonzero no new task is started: the tasks in flight
+ * finish and DI_EINTR is returned (rows not run keep done == 0). */
 int di_sweep_run(const struct di_sweep_spec *s, struct di_body *const *bodies,
                  struct di_sweep_row *rows,
                  void (*progress)(void *ctx, int k, const struct di_sweep_row *row), void *ctx,
-                 int (*cancel)(void *ctx), struct di_error *err);
+                 int (*stop)(void *ctx), struct di_error *err);
+
+/* 64-bit fingerprint of everything that determines the results (model and
+ * impact parameters, speeds, orientations, samples, seed, program version);
+ * not the thread count or file names. */
+uint64_t di_sweep_fingerprint(const struct di_sweep_spec *s);
+
+/* Journal: one record per finished task, appended, flushed and fsync'd, so a
+ * killed sweep loses only the tasks in flight. */
+struct di_journal;
+/* Open (create, or read and resume) the journal at path: rows of tasks already
+ * recorded get done = 1; a journal of another sweep is refused (DI_EINVAL); a
+ * torn last record is discarded. *resumed = number of tasks read. */
+int di_journal_open(const char *path, const struct di_sweep_spec *s, struct di_sweep_row *rows,
+                    struct di_journal **j, int *resumed, struct di_error *err);
+int di_journal_append(struct di_journal *j, int k, const struct di_sweep_row *row, struct di_error *err);
+void di_journal_close(struct di_journal *j);
 
 #endif

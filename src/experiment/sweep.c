@@ -2,9 +2,12 @@
 #include "diskimpact/sweep.h"
 
 #include <omp.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+
+#include "diskimpact/io.h"
 
 void di_sweep_task(const struct di_sweep_spec *s, int k, int *iv, int *itheta, int *sample)
 {
@@ -38,50 +41,131 @@ void di_sweep_bodies_free(const struct di_sweep_spec *s, struct di_body **b)
   free(b);
 }
 
+void di_sweep_task_run(const struct di_sweep_spec *s, struct di_body *const *bodies, int k,
+                       struct di_sweep_row *r)
+{
+  memset(r, 0, sizeof *r);
+  di_sweep_task(s, k, &r->iv, &r->itheta, &r->sample);
+  struct di_impact_opts o = s->impact;
+  o.v = s->v[r->iv];
+  o.task = (uint64_t)k;
+  o.cancel = NULL;   /* tasks in flight always finish */
+  struct di_error e = { 0 };
+  r->status = di_impact_run(bodies[r->itheta], &o, &r->res, &e);
+  if (r->status) snprintf(r->msg, sizeof r->msg, "%s", e.msg);
+  r->res.elapsed_s = 0.0;   /* timings never enter the tables (bitwise reproducibility) */
+  r->done = 1;
+}
+
+void di_sweep_run_source(const struct di_sweep_spec *s, struct di_body *const *bodies,
+                         const struct di_sweep_source *src, int threads)
+{
+  if (threads > 0) omp_set_num_threads(threads);
+#pragma omp parallel
+  {
+    struct di_sweep_row row;
+    for (;;) {
+      int k = src->next(src->ctx);
+      if (k < 0) break;
+      di_sweep_task_run(s, bodies, k, &row);
+#pragma omp critical(di_sweep_done)
+      src->done(src->ctx, k, &row);
+    }
+  }
+}
+
+/* The local source: a todo list walked by an atomic counter. */
+struct local_src {
+  const int *todo;
+  int ntodo, pos;
+  struct di_sweep_row *rows;
+  void (*progress)(void *, int, const struct di_sweep_row *);
+  void *ctx;
+  int (*stop)(void *);
+  int stopped;
+};
+
+static int local_next(void *vp)
+{
+  struct local_src *l = vp;
+  if (l->stop && l->stop(l->ctx)) {
+#pragma omp atomic write
+    l->stopped = 1;
+    return -1;
+  }
+  int i;
+#pragma omp atomic capture
+  i = l->pos++;
+  return i < l->ntodo ? l->todo[i] : -1;
+}
+
+static void local_done(void *vp, int k, struct di_sweep_row *row)
+{
+  struct local_src *l = vp;
+  l->rows[k] = *row;
+  if (l->progress) l->progress(l->ctx, k, &l->rows[k]);
+}
+
 int di_sweep_run(const struct di_sweep_spec *s, struct di_body *const *bodies,
                  struct di_sweep_row *rows,
                  void (*progress)(void *ctx, int k, const struct di_sweep_row *row), void *ctx,
-                 int (*cancel)(void *ctx), struct di_error *err)
+                 int (*stop)(void *ctx), struct di_error *err)
 {
   const int nt = di_sweep_ntasks(s);
   int *todo = malloc(sizeof(int) * (size_t)(nt ? nt : 1));
   if (!todo) return DI_FAIL(err, DI_ENOMEM, "out of memory");
   int ntodo = 0;
-  /* Slow (low v) tasks first: better load balance with a dynamic schedule. */
+  /* in task order: velocity slowest, so the costly low speeds go first when
+   * the speeds are given ascending, which balances the dynamic schedule */
   for (int k = 0; k < nt; k++)
     if (!rows[k].done) todo[ntodo++] = k;
-  int stop = 0;
-  if (s->threads > 0) omp_set_num_threads(s->threads);
-#pragma omp parallel for schedule(dynamic, 1)
-  for (int i = 0; i < ntodo; i++) {
-    int k = todo[i];
-    int skip;
-#pragma omp atomic read
-    skip = stop;
-    if (skip) continue;
-    struct di_sweep_row *r = &rows[k];
-    di_sweep_task(s, k, &r->iv, &r->itheta, &r->sample);
-    struct di_impact_opts o = s->impact;
-    o.v = s->v[r->iv];
-    o.task = (uint64_t)k;
-    o.cancel = cancel;
-    o.cancel_ctx = ctx;
-    struct di_error e = { 0 };
-    r->status = di_impact_run(bodies[r->itheta], &o, &r->res, &e);
-    if (r->status == DI_EINTR) {
-#pragma omp atomic write
-      stop = 1;
-      continue;
-    }
-    r->msg[0] = '\0';
-    if (r->status) snprintf(r->msg, sizeof r->msg, "%s", e.msg);
-    r->done = 1;
-    if (progress) {
-#pragma omp critical(di_sweep_progress)
-      progress(ctx, k, r);
-    }
-  }
+  struct local_src l = { .todo = todo, .ntodo = ntodo, .rows = rows, .progress = progress, .ctx = ctx, .stop = stop };
+  struct di_sweep_source src = { .next = local_next, .done = local_done, .ctx = &l };
+  di_sweep_run_source(s, bodies, &src, s->threads);
   free(todo);
-  if (stop) return DI_FAIL(err, DI_EINTR, "sweep interrupted");
+  if (l.stopped) return DI_FAIL(err, DI_EINTR, "sweep interrupted");
   return DI_OK;
+}
+
+/* FNV-1a over a canonical text of the parameters. */
+static uint64_t fnv(uint64_t h, const void *p, size_t n)
+{
+  const unsigned char *c = p;
+  for (size_t i = 0; i < n; i++) {
+    h ^= c[i];
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
+static uint64_t fnv_str(uint64_t h, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+static uint64_t fnv_str(uint64_t h, const char *fmt, ...)
+{
+  char buf[512];
+  va_list ap;
+  va_start(ap, fmt);
+  int n = vsnprintf(buf, sizeof buf, fmt, ap);
+  va_end(ap);
+  return fnv(h, buf, n < (int)sizeof buf ? (size_t)n : sizeof buf - 1);
+}
+
+uint64_t di_sweep_fingerprint(const struct di_sweep_spec *s)
+{
+  uint64_t h = 14695981039346656037ull;
+  const struct di_lattice_params *L = &s->body.lattice;
+  const struct di_modal_params *M = &s->body.modal;
+  const struct di_impact_opts *o = &s->impact;
+  h = fnv_str(h, "diskimpact %s|model %s|", di_version(), s->body.model->name);
+  if (s->body.model == &di_model_lattice)
+    h = fnv_str(h, "R %a a0 %a wall %d kd %a kseed %llu|", L->radius, L->a0, L->wall, L->kappa_disorder,
+                (unsigned long long)L->disorder_seed);
+  else
+    h = fnv_str(h, "nmax %d kmax %a sigma %a a0 %a nquad %d|", M->nmax, M->kmax, M->sigma, M->a0, M->nquad);
+  h = fnv_str(h, "scheme %s dt %a T %a drift %d seed %llu gap %a end %a cf %a etol %a every %d tmax %a|",
+              o->scheme->name, o->dt, o->temperature, o->keep_drift, (unsigned long long)o->seed, o->gap_eps,
+              o->end_eps, o->contact_frac, o->energy_tol, o->energy_every, o->tmax);
+  for (int i = 0; i < s->nv; i++) h = fnv_str(h, "v %a|", s->v[i]);
+  for (int i = 0; i < s->ntheta; i++) h = fnv_str(h, "th %a|", s->theta[i]);
+  h = fnv_str(h, "samples %d", s->samples);
+  return h;
 }
