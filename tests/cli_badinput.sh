@@ -33,41 +33,21 @@ check() {  # check STATUS WORD -- args...
   fi
 }
 O="$tmp/out.csv"
-check 2 "--v" -- impact --v 0
-check 2 "--v" -- impact --v -0.1
-check 2 "--v" -- impact --v 0.1x
-check 2 "--v" -- impact --v nan
-check 2 "--v" -- impact --v inf
-check 2 "--v" -- impact --v ""
-check 2 "--v" -- impact
-check 2 "--v" -- impact --v
-check 2 "--v" -- impact --v --json
-check 2 "--radius" -- impact --v 0.1 --radius 1.9
-check 2 "--radius" -- impact --v 0.1 --radius abc
-check 2 "--a0" -- impact --v 0.1 --a0 0
-check 2 "--a0" -- impact --v 0.1 --a0 -5
-check 2 "--dt" -- impact --v 0.1 --dt 0
-check 2 "--integrator" -- impact --v 0.1 --integrator euler
-check 2 "--model" -- impact --v 0.1 --model sphere
-check 2 "--wall" -- impact --v 0.1 --wall some
-check 2 "--theta" -- impact --v 0.1 --theta 1e9
-check 2 "--temperature" -- impact --v 0.1 --temperature -1
-check 2 "--seed" -- impact --v 0.1 --seed -3
-check 2 "--frobnicate" -- impact --v 0.1 --frobnicate
-check 2 "--json" -- impact --v 0.1 --json=1
-check 2 "unexpected" -- impact 0.1
-check 2 "twice" -- impact --v 0.1 --v 0.2
-check 2 "--dt" -- impact --v 0.1 --trace "$tmp/out.csv" --dt -1
-check 2 "--v" -- sweep --v 0.3:0.1:5 --out "$O"
-check 2 "--v" -- sweep --v 0.1:0.3 --out "$O"
-check 2 "--v" -- sweep --v 0.1:0.3:1 --out "$O"
-check 2 "--v" -- sweep --v 0.1,,0.2 --out "$O"
-check 2 "--v" -- sweep --v 0.1,0.2x --out "$O"
-check 2 "--v" -- sweep --v 0:0.3:4 --out "$O"
-check 2 "--orientations" -- sweep --v 0.1 --orientations 0 --out "$O"
-check 2 "--samples" -- sweep --v 0.1 --samples 1.5 --out "$O"
-check 2 "--threads" -- sweep --v 0.1 --threads 0 --out "$O"
-check 2 "unknown command" -- frobnicate
+printf 'v = 0.1\nfoo = 3\n' >"$tmp/c1.cfg"
+printf 'v = 0.1\nradius =\n' >"$tmp/c2.cfg"
+printf 'v = 0.1x\n' >"$tmp/c3.cfg"
+printf 'v = 0.1\nv = 0.2\n' >"$tmp/c4.cfg"
+printf 'v = 0.1\njson = maybe\n' >"$tmp/c5.cfg"
+printf 'v = 0.1\n= 3\n' >"$tmp/c6.cfg"
+corpus=${DI_SRC:-$(dirname "$0")/..}/tests/bad_input.txt
+while IFS=$'\t' read -r word args; do
+  case "$word" in '#'*|'') continue ;; esac
+  args=${args//\$OUT/$O}
+  for i in 1 2 3 4 5 6; do args=${args//\$CFG$i/$tmp/c$i.cfg}; done
+  read -r -a argv <<<"$args"
+  for i in "${!argv[@]}"; do [ "${argv[$i]}" = "''" ] && argv[$i]=""; done
+  check 2 "$word" -- "${argv[@]}"
+done <"$corpus"
 # numerical failure: exit 3, one line, no result on stdout, no file
 check 3 "numerical failure" -- impact --v 0.1 --radius 4 --integrator sym4 --dt 0.9 --json --trace "$tmp/out.csv"
 check 3 "numerical failure" -- impact --v 0.1 --radius 4 --integrator rk4 --dt 1.5
