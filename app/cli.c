@@ -27,9 +27,17 @@ void cli_bad(struct cli *c, const char *fmt, ...)
   c->rc = EXIT_BADINPUT;
 }
 
+/* Under mpirun every rank parses the same argv: only rank 0 reports. */
+static int other_rank(void)
+{
+  const char *r = getenv("OMPI_COMM_WORLD_RANK");
+  if (!r) r = getenv("PMIX_RANK");
+  return r && strcmp(r, "0") != 0;
+}
+
 int cli_fail(struct cli *c)
 {
-  fprintf(stderr, "diskimpact %s: %s\n", c->cmd, c->msg);
+  if (!other_rank()) fprintf(stderr, "diskimpact %s: %s\n", c->cmd, c->msg);
   return c->rc ? c->rc : EXIT_BADINPUT;
 }
 
@@ -256,7 +264,7 @@ uint64_t cli_u64(struct cli *c, const char *name, uint64_t def)
 
 int cli_report(const char *cmd, const struct di_error *e)
 {
-  fprintf(stderr, "diskimpact %s: %s\n", cmd, e->msg);
+  if (!other_rank()) fprintf(stderr, "diskimpact %s: %s\n", cmd, e->msg);
   switch (e->code) {
   case DI_EINVAL: return EXIT_BADINPUT;
   case DI_ENUMERIC: return EXIT_NUMERIC;

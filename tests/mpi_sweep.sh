@@ -29,5 +29,8 @@ done
 rows=$(grep -vc '^#' "$tmp/m4t1/out.csv")
 desc="4 ranks: 18 task rows, each once"; ok [ "$rows" -eq 19 ] && [ "$(grep -v '^#' "$tmp/m4t1/out.csv" | tail -n +2 | cut -d, -f1 | sort -u | wc -l)" -eq 18 ]
 desc="only rank 0 prints the table"; ok [ "$(grep -c '^v/c' "$tmp/m4t1/stdout")" -eq 1 ]
+(cd "$tmp/m4t1" && "$MPIRUN" -n 2 --oversubscribe "$BIN" sweep --v 0.1x --out bad.csv >stdout 2>stderr)
+rc=$?
+desc="bad input under mpirun: exit 2, one line from rank 0 only, no file"; ok [ $rc -ne 0 ] && [ "$(grep -c 'diskimpact sweep' "$tmp/m4t1/stderr")" -eq 1 ] && [ ! -e "$tmp/m4t1/bad.csv" ]
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]

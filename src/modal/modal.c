@@ -98,6 +98,19 @@ int di_modal_create(const struct di_modal_params *par, struct di_modal **out, st
   m->N = m->tab->count;
   m->M = par->nmax + 2;
   m->nq = par->nquad ? (par->nquad | 1) : default_nquad(par->nmax, par->a0);
+  /* Too coarse a rim grid is refused, not run: the spacing must resolve the
+   * contact Gaussian (width 1/sqrt(a0 R)) and a quarter wavelength of the
+   * highest rim harmonic nmax + 2 -- 4x sparser than the default, where e
+   * is still within ~1e-6 (51 nodes at nmax 30: 2.8e-6 off, refused). */
+  {
+    double hmax = fmin(1.0 / sqrt(par->a0), M_PI / (2.0 * (par->nmax + 2)));
+    int nmin = ((int)ceil(M_PI / hmax) + 1) | 1;
+    if (m->nq < nmin) {
+      di_modal_free(m);
+      return DI_FAIL(err, DI_EINVAL, "--nquad %d is too coarse for --nmax %d and --a0 %g: at least %d rim nodes are needed (0 = automatic, %d)",
+                     par->nquad, par->nmax, par->a0, nmin, default_nquad(par->nmax, par->a0));
+    }
+  }
   m->ic = (m->nq - 1) / 2;
   m->h = M_PI / (m->nq - 1);
   const int N = m->N, M = m->M, nq = m->nq;
