@@ -191,8 +191,17 @@ void cli_body_params(struct cli *c, struct di_body_params *bp)
   if (cli_has(c, "sigma") && !(M->sigma < 1.0)) cli_bad(c, "--sigma must be below 1");
   M->a0 = lattice ? 500.0 : cli_num(c, "a0", 500.0, 0.0, 0, 1e6, "a positive number (1/R)");
   M->nquad = (int)cli_int(c, "nquad", 0, 0, 1000000);
-  if (lattice && (cli_has(c, "nmax") || cli_has(c, "kmax") || cli_has(c, "modes") || cli_has(c, "sigma") || cli_has(c, "nquad")))
-    cli_bad(c, "--nmax/--kmax/--modes/--sigma/--nquad apply to --model modal only");
+  /* Thermal samples excite both parities (docs/thermal.md); T = 0 needs only the cos parity. */
+  const char *par = cli_str(c, "parity", "auto");
+  if (strcmp(par, "cos") == 0) M->parity = DI_MODAL_COS;
+  else if (strcmp(par, "all") == 0) M->parity = DI_MODAL_ALL;
+  else if (strcmp(par, "auto") == 0) {
+    const char *ts = cli_str(c, "temperature", NULL);
+    double T = 0.0;
+    M->parity = (ts && di_parse_double(ts, &T) == 0 && T > 0.0) ? DI_MODAL_ALL : DI_MODAL_COS;
+  } else cli_bad(c, "--parity: '%s' is not accepted; expected auto, cos or all", par);
+  if (lattice && (cli_has(c, "nmax") || cli_has(c, "kmax") || cli_has(c, "modes") || cli_has(c, "sigma") || cli_has(c, "nquad") || cli_has(c, "parity")))
+    cli_bad(c, "--nmax/--kmax/--modes/--sigma/--nquad/--parity apply to --model modal only");
   if (!lattice && (cli_has(c, "radius") || cli_has(c, "wall") || cli_has(c, "kappa-disorder")))
     cli_bad(c, "--radius/--wall/--kappa-disorder apply to --model lattice only (model B lengths are in R)");
 }

@@ -62,7 +62,8 @@ int cli_report(const char *cmd, const struct di_error *e);
   { "kmax", "K", "model B: cutoff on k_l R (default 30)" },                                            \
   { "modes", "437|1189", "model B preset: 437 = (nmax 30, kmax 30), 1189 = (50, 50)" },                \
   { "sigma", "S", "model B: Poisson's ratio in (-1, 1) (default 1/3)" },                               \
-  { "nquad", "Q", "model B: rim quadrature points on the contact arc (default automatic)" }
+  { "nquad", "Q", "model B: rim quadrature points on the contact arc (default automatic)" },                 \
+  { "parity", "auto|cos|all", "model B modes: cos = the paper's parity only, all = + sin partners and torsion; auto (default): all iff --temperature > 0" }
 
 #define CLI_RUN_OPTS                                                                                     \
   { "integrator", "rk4|sym4|verlet|rkn4|bm4", "time stepper (default rk4 for model A, sym4 for B)" },  \

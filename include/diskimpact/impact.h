@@ -37,6 +37,10 @@ struct di_impact_opts {
                   const struct di_wall *w, double ycom, double vycom, double h);
   void *observe_ctx;
   int observe_stride;     /* default 1 */
+  /* Optional: called once with the final state of a successful run (residual
+   * deformation, final-position dumps); NULL = none. */
+  void (*finish)(void *ctx, const struct di_body *b, const struct di_state *s);
+  void *finish_ctx;
   /* Optional: called once per step; nonzero return stops the run (DI_EINTR). */
   int (*cancel)(void *ctx);
   void *cancel_ctx;

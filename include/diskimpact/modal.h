@@ -19,6 +19,14 @@ struct di_modal_params {
   double a0;            /* wall stiffness in 1/R (> 0); V1 = M c^2 a0 R / 2 */
   int nquad;            /* rim quadrature nodes on the half circle [-pi/2, pi/2]; 0 = automatic */
   int blas;             /* node-harmonic products: 0 = default (plain loops), 1 = cblas_dgemv (OpenBLAS) */
+  int parity;           /* enum di_modal_parity_set: which modes the body holds (default 0 = cos only) */
+};
+
+/* Mode sets of a body.  The cos parity is all a symmetric (T = 0) impact
+ * excites; a thermal sample excites the other parity too (docs/thermal.md). */
+enum di_modal_parity_set {
+  DI_MODAL_COS = 0,     /* cos parity only: the paper's model (N = 437 for nmax = kmax = 30) */
+  DI_MODAL_ALL = 1      /* cos parity + its sin partner for every n >= 1 + the n = 0 torsional modes */
 };
 
 /* Tail cut of the wall quadrature: nodes whose rim height is provably more
@@ -30,7 +38,9 @@ struct di_modal_params {
 
 enum di_mode_parity {
   DI_MODE_COS = 0,      /* u_r ~ cos(n phi), u_phi ~ sin(n phi): excited by a normal impact at T = 0 */
-  DI_MODE_TORSION = 1   /* n = 0 torsional (u_r = 0, u_phi(r)): the other parity, kept for later thermal work */
+  DI_MODE_TORSION = 1,  /* n = 0 torsional (u_r = 0, u_phi(r)): the other parity at n = 0 */
+  DI_MODE_SIN = 2       /* n >= 1: u_r = U(r) sin(n phi), u_phi = -V(r) cos(n phi), the cos-parity mode of the
+                           same (n, l) rotated by pi/(2n): same omega, same radial functions and C, S */
 };
 
 /* One free-vibration mode; lengths in R, omega in c/R. */

@@ -41,6 +41,9 @@ struct di_body {
   double c;             /* bar sound speed c = sqrt(Y/rho) in internal units */
   double a0;            /* wall stiffness a0 in internal 1/length */
   double wall_v;        /* wall prefactor: V0 (model A, per point) or V1 (model B) */
+  double g;             /* uniform field pulling every mass element toward the wall (-y), an
+                           acceleration in internal units (V += M g y_com); 0 after create, set by
+                           the owner before any run (compress, Fig. 4) */
 };
 
 /* Observables of the wall interaction at one configuration. */

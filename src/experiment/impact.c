@@ -184,6 +184,7 @@ int di_impact_run(const struct di_body *b, const struct di_impact_opts *o,
   res->force_evals = s.force_evals;
   res->defects = m->defects ? m->defects(b, s.q) : -1;
   res->defects_max = dmax;
+  if (o->finish) o->finish(o->finish_ctx, b, &s);
   res->elapsed_s = now_s() - t0;
 out:
   free(h.t);

@@ -220,6 +220,8 @@ static void lat_force(const struct di_body *b, const double *q, double *f, doubl
   const struct di_lattice *L = LAT(b);
   spring_forces(L, q, f, work);
   wall_add(L, q, f, NULL);
+  if (b->g != 0.0)   /* field: V += m g sum_k y_k (m = 1) */
+    for (int k = 0; k < L->npoints; k++) f[L->npoints + k] -= b->g;
 }
 
 static void lat_flow0(const struct di_body *b, double h, double *restrict q, double *restrict p)
@@ -233,6 +235,19 @@ static void lat_deriv(const struct di_body *b, const double *q, const double *p,
 {
   memcpy(dq, p, sizeof(double) * b->n);
   lat_force(b, q, dp, work);
+}
+
+/* Sum in 8 fixed lanes: vectorises without -ffast-math and is deterministic. */
+static double lane_sum(const double *restrict a, int n)
+{
+  double l[8] = { 0 };
+  int k = 0;
+  for (; k + 8 <= n; k += 8)
+    for (int u = 0; u < 8; u++) l[u] += a[k + u];
+  double s = 0.0;
+  for (; k < n; k++) s += a[k];
+  for (int u = 0; u < 8; u++) s += l[u];
+  return s;
 }
 
 double di_lattice_spring_energy(const struct di_lattice *L, const double *q)
@@ -259,7 +274,9 @@ static double lat_energy(const struct di_body *b, const double *q, const double 
   const struct di_lattice *L = LAT(b);
   double K = 0.0;
   for (size_t i = 0; i < b->n; i++) K += 0.5 * p[i] * p[i];
-  return K + di_lattice_spring_energy(L, q) + wall_add(L, q, NULL, NULL);
+  double G = 0.0;
+  if (b->g != 0.0) G = b->g * lane_sum(q + L->npoints, L->npoints);   /* field energy m g sum y */
+  return K + di_lattice_spring_energy(L, q) + wall_add(L, q, NULL, NULL) + G;
 }
 
 static void lat_wall(const struct di_body *b, const double *q, struct di_wall *w)
@@ -271,19 +288,6 @@ static void lat_wall(const struct di_body *b, const double *q, struct di_wall *w
   for (int r = 0; r < L->nrim; r++)
     if (y[L->rim[r]] < ymin) ymin = y[L->rim[r]];
   w->ymin = ymin;
-}
-
-/* Sum in 8 fixed lanes: vectorises without -ffast-math and is deterministic. */
-static double lane_sum(const double *restrict a, int n)
-{
-  double l[8] = { 0 };
-  int k = 0;
-  for (; k + 8 <= n; k += 8)
-    for (int u = 0; u < 8; u++) l[u] += a[k + u];
-  double s = 0.0;
-  for (; k < n; k++) s += a[k];
-  for (int u = 0; u < 8; u++) s += l[u];
-  return s;
 }
 
 static void lat_com(const struct di_body *b, const double *q, const double *p, double *y, double *vy)

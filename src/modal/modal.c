@@ -13,6 +13,17 @@
  * The rim quadrature then costs O(nodes x nmax) instead of O(nodes x N), and
  * the mode forces come back through the moments E_m = sum_i w_i e_i cos(m phi_i).
  *
+ * Other parity (DI_MODAL_ALL, docs/thermal.md): a sin-parity mode (n >= 1)
+ * u = (C sin n phi, -S cos n phi) at the rim has u_y = -u_r cos phi + u_phi sin phi
+ *   = -[(C + S)/2 sin((n+1) phi) + (C - S)/2 sin((n-1) phi)],
+ * and a torsional mode (u_phi = S, n = 0) u_y = S sin phi, so they enter
+ * through sine harmonics G_m: y(phi) = y0 - cos(phi) - sum_m [F_m cos(m phi) + G_m sin(m phi)],
+ * with the same index/coefficient tables (torsion: m = 1, coefficient -S).
+ * y(0) does not depend on G, and the envelope bound uses D = sum |F_m| + sum |G_m|.
+ * The wall force is along y everywhere, so the COM force stays vertical;
+ * the rigid rotation (the q = 0 torsional root) is excluded like every
+ * zero mode, so the wall's torque on an asymmetric sample is not followed.
+ *
  * Quadrature: trapezoid on nq uniform nodes of [-pi/2, pi/2] (spectrally
  * accurate for a smooth integrand that is negligible at both ends), restricted
  * to |phi| < phi_c with the rigorous envelope bound |sum_m F_m cos(m phi)| <= D = sum_m |F_m|:
@@ -30,8 +41,9 @@
 struct di_modal {
   struct di_body body;          /* head: n = N + 1, mass 1, radius 1, c 1, a0, wall_v = V1 */
   struct di_modal_params par;
-  struct di_mode_table *tab;    /* cos-parity modes, sorted by (n, l) */
+  struct di_mode_table *tab;    /* modes sorted by (parity, n, l): cos, then torsion and sin (DI_MODAL_ALL) */
   int N;                        /* number of modes */
+  int Nc;                       /* the first Nc are cos parity (enter through F), the rest through G */
   int M;                        /* number of rim harmonics m = 0 .. nmax + 1 */
   double *omega;                /* N frequencies, c/R */
   int *mp, *mm;                 /* harmonic indices n + 1 and |n - 1| of each mode */
@@ -42,6 +54,7 @@ struct di_modal {
   double *cphi;                 /* cos(phi_i) */
   double *w;                    /* trapezoid weights (h, h/2 at the ends) */
   double *T;                    /* nq x M row-major: cos(m phi_i) */
+  double *Ts;                   /* nq x M row-major: sin(m phi_i) (NULL when Nc == N) */
 };
 
 static const struct di_modal *MOD(const struct di_body *b) { return (const struct di_modal *)b; }
@@ -62,6 +75,7 @@ void di_modal_free(struct di_modal *m)
   free(m->cphi);
   free(m->w);
   free(m->T);
+  free(m->Ts);
   free(m);
 }
 
@@ -88,14 +102,39 @@ int di_modal_create(const struct di_modal_params *par, struct di_modal **out, st
 
   struct di_modal *m = calloc(1, sizeof *m);
   if (!m) return DI_FAIL(err, DI_ENOMEM, "out of memory for the modal body");
-  int rc = di_modes_build(par->nmax, par->kmax, par->sigma, 0, 0.0, &m->tab, err);
+  if (par->parity != DI_MODAL_COS && par->parity != DI_MODAL_ALL) {
+    di_modal_free(m);
+    return DI_FAIL(err, DI_EINVAL, "--parity must be cos or all, got %d", par->parity);
+  }
+  const int all = par->parity == DI_MODAL_ALL;
+  int rc = di_modes_build(par->nmax, par->kmax, par->sigma, all, 0.0, &m->tab, err);
   if (rc) { di_modal_free(m); return rc; }
+  if (all) {   /* append the sin partner of every cos mode with n >= 1 (same shape, rotated by pi/2n) */
+    int nc = 0, add = 0;
+    for (int j = 0; j < m->tab->count; j++) {
+      nc += m->tab->mode[j].parity == DI_MODE_COS;
+      add += m->tab->mode[j].parity == DI_MODE_COS && m->tab->mode[j].n >= 1;
+    }
+    struct di_mode *nm = realloc(m->tab->mode, sizeof *nm * (size_t)(m->tab->count + add));
+    if (!nm) { di_modal_free(m); return DI_FAIL(err, DI_ENOMEM, "out of memory for the mode table"); }
+    m->tab->mode = nm;
+    int k = m->tab->count;
+    for (int j = 0; j < nc; j++)
+      if (nm[j].parity == DI_MODE_COS && nm[j].n >= 1) {
+        nm[k] = nm[j];
+        nm[k].parity = DI_MODE_SIN;
+        k++;
+      }
+    m->tab->count = k;
+  }
   if (m->tab->count == 0) {
     di_modal_free(m);
     return DI_FAIL(err, DI_EINVAL, "--kmax %g holds no vibration mode (the lowest has k_l R = 1.35 at sigma = 1/3); use a larger --kmax", par->kmax);
   }
   m->par = *par;
   m->N = m->tab->count;
+  m->Nc = 0;
+  while (m->Nc < m->N && m->tab->mode[m->Nc].parity == DI_MODE_COS) m->Nc++;
   m->M = par->nmax + 2;
   m->nq = par->nquad ? (par->nquad | 1) : default_nquad(par->nmax, par->a0);
   m->ic = (m->nq - 1) / 2;
@@ -109,7 +148,8 @@ int di_modal_create(const struct di_modal_params *par, struct di_modal **out, st
   m->cphi = malloc(sizeof(double) * nq);
   m->w = malloc(sizeof(double) * nq);
   m->T = malloc(sizeof(double) * (size_t)nq * M);
-  if (!m->omega || !m->mp || !m->mm || !m->cp || !m->cm || !m->cphi || !m->w || !m->T) {
+  if (m->Nc < N) m->Ts = malloc(sizeof(double) * (size_t)nq * M);
+  if (!m->omega || !m->mp || !m->mm || !m->cp || !m->cm || !m->cphi || !m->w || !m->T || (m->Nc < N && !m->Ts)) {
     di_modal_free(m);
     return DI_FAIL(err, DI_ENOMEM, "out of memory for the modal tables");
   }
@@ -120,12 +160,20 @@ int di_modal_create(const struct di_modal_params *par, struct di_modal **out, st
     m->mm[j] = abs(md->n - 1);
     m->cp[j] = 0.5 * (md->C + md->S);
     m->cm[j] = 0.5 * (md->C - md->S);
+    if (md->parity == DI_MODE_TORSION) {   /* u_y = S sin(phi): G_1 += -S Q */
+      m->mp[j] = 1;
+      m->cp[j] = -md->S;
+      m->mm[j] = 0;
+      m->cm[j] = 0.0;
+    }
   }
   for (int i = 0; i < nq; i++) {
     double phi = (i - m->ic) * m->h;
     m->cphi[i] = cos(phi);
     m->w[i] = (i == 0 || i == nq - 1) ? 0.5 * m->h : m->h;
     for (int k = 0; k < M; k++) m->T[(size_t)i * M + k] = cos(k * phi);
+    if (m->Ts)
+      for (int k = 0; k < M; k++) m->Ts[(size_t)i * M + k] = sin(k * phi);
   }
   m->body.model = &di_model_modal;
   m->body.n = (size_t)N + 1;
@@ -138,16 +186,28 @@ int di_modal_create(const struct di_modal_params *par, struct di_modal **out, st
   return DI_OK;
 }
 
-/* Rim harmonics F_m from the mode amplitudes; returns the envelope D = sum |F_m|. */
-static double rim_harmonics(const struct di_modal *m, const double *restrict Q, double *restrict F)
+/* Rim harmonics F_m (cos modes) and G_m (sin/torsion modes, G untouched when
+ * there are none) from the mode amplitudes; returns the envelope
+ * D = sum |F_m| + sum |G_m|. */
+static double rim_harmonics(const struct di_modal *m, const double *restrict Q, double *restrict F,
+                            double *restrict G)
 {
   memset(F, 0, sizeof(double) * m->M);
-  for (int j = 0; j < m->N; j++) {
+  for (int j = 0; j < m->Nc; j++) {
     F[m->mp[j]] += m->cp[j] * Q[j];
     F[m->mm[j]] += m->cm[j] * Q[j];
   }
   double D = 0.0;
   for (int k = 0; k < m->M; k++) D += fabs(F[k]);
+  if (m->Nc < m->N) {
+    memset(G, 0, sizeof(double) * m->M);
+    for (int j = m->Nc; j < m->N; j++) {
+      G[m->mp[j]] += m->cp[j] * Q[j];
+      G[m->mm[j]] += m->cm[j] * Q[j];
+    }
+    G[0] = 0.0;   /* sin(0 phi) = 0 */
+    for (int k = 0; k < m->M; k++) D += fabs(G[k]);
+  }
   return D;
 }
 
@@ -168,34 +228,41 @@ static void active_range(const struct di_modal *m, const double *F, double D, in
 }
 
 /* y at nodes i0..i1 into y[]. */
-static void rim_heights(const struct di_modal *m, double y0, const double *F, int i0, int i1, double *restrict y)
+static void rim_heights(const struct di_modal *m, double y0, const double *F, const double *G, int i0, int i1,
+                        double *restrict y)
 {
   const int M = m->M, cnt = i1 - i0 + 1;
   const double *restrict T = m->T + (size_t)i0 * M;
+  const double *restrict Ts = m->Ts ? m->Ts + (size_t)i0 * M : NULL;
   if (m->par.blas) {
     for (int i = 0; i < cnt; i++) y[i] = y0 - m->cphi[i0 + i];
     cblas_dgemv(CblasRowMajor, CblasNoTrans, cnt, M, -1.0, T, M, F, 1, 1.0, y, 1);
+    if (Ts) cblas_dgemv(CblasRowMajor, CblasNoTrans, cnt, M, -1.0, Ts, M, G, 1, 1.0, y, 1);
     return;
   }
   for (int i = 0; i < cnt; i++) {
     const double *restrict row = T + (size_t)i * M;
     double s = 0.0;
     for (int k = 0; k < M; k++) s += row[k] * F[k];
+    if (Ts) {
+      const double *restrict rs = Ts + (size_t)i * M;
+      for (int k = 0; k < M; k++) s += rs[k] * G[k];
+    }
     y[i] = y0 - m->cphi[i0 + i] - s;
   }
 }
 
-/* Wall energy and forces: f[0] = -dV/dy0, f[1..N] = -dV/dQ_j (if f); work: 2 M + 2 nq. */
+/* Wall energy and forces: f[0] = -dV/dy0, f[1..N] = -dV/dQ_j (if f); work: 4 M + 2 nq. */
 static double wall_eval(const struct di_modal *m, const double *q, double *f, double *work,
                         double *ftot, double *ymin)
 {
   const int M = m->M, N = m->N;
-  double *F = work, *E = work + M, *y = work + 2 * M, *e = y + m->nq;
-  double D = rim_harmonics(m, q + 1, F);
+  double *F = work, *E = work + M, *G = work + 2 * M, *Es = work + 3 * M, *y = work + 4 * M, *e = y + m->nq;
+  double D = rim_harmonics(m, q + 1, F, G);
   int i0, i1;
   active_range(m, F, D, &i0, &i1);
   const int cnt = i1 - i0 + 1;
-  rim_heights(m, q[0], F, i0, i1, y);
+  rim_heights(m, q[0], F, G, i0, i1, y);
   const double a0 = m->body.a0, V1 = m->body.wall_v;
   double S = 0.0;
   int imin = 0;
@@ -228,16 +295,31 @@ static double wall_eval(const struct di_modal *m, const double *q, double *f, do
       }
     }
     const double g = -a0 * V1;
-    for (int j = 0; j < N; j++) f[1 + j] = g * (m->cp[j] * E[m->mp[j]] + m->cm[j] * E[m->mm[j]]);
+    for (int j = 0; j < m->Nc; j++) f[1 + j] = g * (m->cp[j] * E[m->mp[j]] + m->cm[j] * E[m->mm[j]]);
+    if (m->Ts) {   /* sine moments Es_m = sum_i w_i e^{-a0 y_i} sin(m phi_i) for the other parity */
+      const double *restrict Ts = m->Ts + (size_t)i0 * M;
+      if (m->par.blas) {
+        cblas_dgemv(CblasRowMajor, CblasTrans, cnt, M, 1.0, Ts, M, e, 1, 0.0, Es, 1);
+      } else {
+        memset(Es, 0, sizeof(double) * M);
+        for (int i = 0; i < cnt; i++) {
+          const double *restrict row = Ts + (size_t)i * M;
+          const double ei = e[i];
+          for (int k = 0; k < M; k++) Es[k] += ei * row[k];
+        }
+      }
+      for (int j = m->Nc; j < N; j++) f[1 + j] = g * (m->cp[j] * Es[m->mp[j]] + m->cm[j] * Es[m->mm[j]]);
+    }
   }
   return V1 * S;
 }
 
-static size_t mod_work_size(const struct di_body *b) { return 2 * (size_t)MOD(b)->M + 2 * (size_t)MOD(b)->nq; }
+static size_t mod_work_size(const struct di_body *b) { return 4 * (size_t)MOD(b)->M + 2 * (size_t)MOD(b)->nq; }
 
 static void mod_force(const struct di_body *b, const double *q, double *f, double *work)
 {
   wall_eval(MOD(b), q, f, work, NULL, NULL);
+  f[0] -= b->g;   /* field: V += M g y0 (M = 1) */
 }
 
 /* Exact flow of H0: free flight of the COM, each mode rotated in its phase plane. */
@@ -261,13 +343,14 @@ static void mod_deriv(const struct di_body *b, const double *q, const double *p,
   const struct di_modal *m = MOD(b);
   memcpy(dq, p, sizeof(double) * b->n);
   wall_eval(m, q, dp, work, NULL, NULL);
+  dp[0] -= b->g;
   for (int j = 0; j < m->N; j++) dp[1 + j] -= m->omega[j] * m->omega[j] * q[1 + j];
 }
 
 static double mod_energy(const struct di_body *b, const double *q, const double *p, double *work)
 {
   const struct di_modal *m = MOD(b);
-  double E = 0.5 * p[0] * p[0];
+  double E = 0.5 * p[0] * p[0] + b->g * q[0];
   for (int j = 0; j < m->N; j++) E += 0.5 * (p[1 + j] * p[1 + j] + m->omega[j] * m->omega[j] * q[1 + j] * q[1 + j]);
   return E + wall_eval(m, q, NULL, work, NULL, NULL);
 }
@@ -278,8 +361,8 @@ static void mod_wall(const struct di_body *b, const double *q, struct di_wall *w
 {
   const struct di_modal *m = MOD(b);
   const int M = m->M;
-  double F[M];
-  double D = rim_harmonics(m, q + 1, F);
+  double F[M], G[M];
+  double D = rim_harmonics(m, q + 1, F, G);
   int i0, i1;
   active_range(m, F, D, &i0, &i1);
   const double a0 = m->body.a0, V1 = m->body.wall_v;
@@ -289,6 +372,10 @@ static void mod_wall(const struct di_body *b, const double *q, struct di_wall *w
     const double *row = m->T + (size_t)i * M;
     double s = 0.0;
     for (int k = 0; k < M; k++) s += row[k] * F[k];
+    if (m->Ts) {
+      const double *rs = m->Ts + (size_t)i * M;
+      for (int k = 0; k < M; k++) s += rs[k] * G[k];
+    }
     double y = q[0] - m->cphi[i] - s;
     S += m->w[i] * exp(-a0 * y);
     if (best == i - 1) yr = y;
@@ -314,8 +401,10 @@ static void mod_com(const struct di_body *b, const double *q, const double *p, d
 
 /* T = 0: modes at rest; T > 0: Gibbs state in the paper's convention,
  * sqrt(M) w Q / sqrt(2) and P / sqrt(2M) normal with variance T (mean mode
- * energy 2T, i.e. the canonical temperature is 2T; docs/modal.md).  The COM
- * is not thermalised: P0 = -M v exactly. */
+ * energy 2T, i.e. the canonical temperature is 2T; docs/thermal.md), for
+ * every mode the body holds (both parities with DI_MODAL_ALL).  The COM is
+ * not thermalised: P0 = -M v exactly.  Draw order: (Q_j, P_j) for j = 1..N
+ * in table order, from the (seed, task) stream. */
 static int mod_init_state(const struct di_body *b, const struct di_init *ini,
                           struct di_state *s, struct di_rng *rng, struct di_error *err)
 {
