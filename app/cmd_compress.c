@@ -1,12 +1,124 @@
-/* diskimpact compress: not implemented yet (placeholder so the command table is stable). */
+/* diskimpact compress: the disk pressed onto the wall by a field g (Fig. 4):
+ * COM height vs time per sample and ensemble mean, oscillation period and
+ * amplitude decay against the rigid-disk and rigid + Hertz estimates. */
+#include <math.h>
 #include <stdio.h>
+#include <string.h>
 
+#include "cli.h"
 #include "commands.h"
+#include "diskimpact/compress.h"
+#include "diskimpact/io.h"
+#include "diskimpact/theory.h"
+
+static const struct cli_opt compress_opts[] = {
+  { "g", "G", "field pulling the disk onto the wall, in c^2/R (default 0.01)" },
+  { "samples", "N", "independent samples (streams (seed, k)) (default 1; 20 for Fig. 4)" },
+  { "tmax", "X", "run length in R/c (default 100)" },
+  { "sample-every", "X", "record the COM height every X R/c (default 0.05)" },
+  { "touch", "F", "start where the undeformed disk's wall force is F x M g (default 1: rigid equilibrium)" },
+  { "threads", "K", "OpenMP threads over samples (default: all cores)" },
+  { "out", "F.csv", "t, mean COM height (R and 2R), every sample's height (R)" },
+  CLI_MODEL_OPTS,
+  CLI_RUN_OPTS,
+  { NULL, NULL, NULL },
+};
+
+/* Period of the rigid disk on the wall in series with the quasi-static 2D
+ * Hertz compliance at F = M g (SPEC units: F in M c^2/R, h in R). */
+double cmd_compress_period_series(double a0_R, double g_R);
+double cmd_compress_period_series(double a0_R, double g_R)
+{
+  struct di_hertz hz;
+  di_hertz_default(&hz);
+  double F = g_R, eps = 1e-4;
+  double dhdF = (di_hertz_h(&hz, F * (1 + eps)) - di_hertz_h(&hz, F * (1 - eps))) / (2 * eps * F);
+  double k = 1.0 / (1.0 / (a0_R * g_R) + dhdF);
+  return 2.0 * M_PI / sqrt(k);
+}
 
 int cmd_compress(int argc, char **argv)
 {
-  (void)argc;
-  (void)argv;
-  fprintf(stderr, "diskimpact compress: not available in this build yet\n");
-  return 2;
+  struct cli c;
+  int rc = cli_parse(&c, "compress", compress_opts, "--g G [--model lattice|modal] [options]", argc, argv, 2);
+  if (rc) return rc < 0 ? 0 : rc;
+  double g = cli_num(&c, "g", 0.01, 0.0, 0, 10.0, "a positive field in c^2/R, at most 10 (e.g. 0.01)");
+  struct di_body_params bp;
+  cli_body_params(&c, &bp);
+  struct di_impact_opts io;
+  cli_impact_opts(&c, &bp, &io);
+  struct di_compress_opts o;
+  di_compress_opts_default(&o);
+  o.samples = (int)cli_int(&c, "samples", 1, 1, 100000);
+  double tmax = cli_num(&c, "tmax", 100.0, 0.0, 0, 1e6, "a positive time in R/c, at most 1e6");
+  double every = cli_num(&c, "sample-every", 0.05, 0.0, 0, 1e3, "a positive time in R/c");
+  o.threads = (int)cli_int(&c, "threads", 0, 1, 1024);
+  o.touch = cli_num(&c, "touch", 1.0, 0.0, 0, 1e6, "a positive multiple of the weight M g");
+  const char *out = cli_str(&c, "out", NULL);
+  if (c.rc) return cli_fail(&c);
+
+  struct di_error err = { 0 };
+  struct di_body *b;
+  if ((rc = di_body_create(&bp, &b, &err))) return cli_report("compress", &err);
+  const double tu = b->radius / b->c, lu = b->radius;   /* R/c and R in internal units */
+  o.scheme = io.scheme;
+  o.dt = io.dt;
+  o.temperature = io.temperature;
+  o.keep_drift = io.keep_drift;
+  o.seed = io.seed;
+  o.energy_tol = io.energy_tol;
+  o.g = g * b->c * b->c / b->radius;
+  o.tmax = tmax * tu;
+  o.t_sample = every * tu;
+  struct di_compress_result r;
+  if ((rc = di_compress_run(b, &o, &r, &err))) { di_body_free(b); return cli_report("compress", &err); }
+  const double a0R = b->a0 * b->radius;
+  const double p_rigid = r.period_rigid / tu, p_series = cmd_compress_period_series(a0R, g);
+  double emax = 0.0;
+  for (int k = 0; k < r.samples; k++) emax = fmax(emax, r.energy_error[k]);
+  const struct di_osc *m = &r.mean;
+  const int lattice = bp.model == &di_model_lattice;
+
+  if (out) {
+    struct di_outfile fo = { 0 };
+    if ((rc = di_outfile_open(&fo, out, &err))) { di_compress_result_free(&r); di_body_free(b); return cli_report("compress", &err); }
+    FILE *fp = fo.fp;
+    di_write_provenance(fp, argc, argv);
+    fprintf(fp, "# compress (Fig. 4): model %s, %s %d", b->model->name, lattice ? "points" : "modes", di_body_size(b));
+    if (lattice) fprintf(fp, ", radius %.17g d0, a0 %.17g /d0, wall %s, kappa-disorder %.17g (seed %llu)\n", bp.lattice.radius, bp.lattice.a0,
+                         bp.lattice.wall == DI_WALL_RIM ? "rim" : "all", bp.lattice.kappa_disorder, (unsigned long long)bp.lattice.disorder_seed);
+    else fprintf(fp, ", nmax %d, kmax %.17g, sigma %.17g, a0 %.17g /R, parity %s\n", bp.modal.nmax, bp.modal.kmax, bp.modal.sigma,
+                 bp.modal.a0, bp.modal.parity == DI_MODAL_ALL ? "all" : "cos");
+    fprintf(fp, "# g %.17g c^2/R, temperature %.17g (%s), samples %d, seed %llu, integrator %s, dt %.17g, tmax %.17g R/c, every %.17g R/c\n",
+            g, o.temperature, lattice ? "m c^2" : "M c^2", o.samples, (unsigned long long)o.seed, o.scheme->name, o.dt, tmax, every);
+    fprintf(fp, "# start: at rest, undeformed disk where its wall force is %g x M g; max relative energy error %.3g\n", o.touch, emax);
+    fprintf(fp, "# mean trace: y_eq %.17g R, period %.17g +- %.3g R/c (%d crossings), rigid 2 pi/sqrt(a0 g) %.17g, rigid+Hertz %.17g, "
+                "decay %.6g +- %.3g c/R (%.4g per period), amplitude first %.6g last %.6g R\n",
+            m->y_eq / lu, m->period / tu, m->period_err / tu, m->ncross, p_rigid, p_series, m->decay * tu, m->decay_err * tu,
+            m->decay_per_period, m->amp_first / lu, m->amp_last / lu);
+    fprintf(fp, "# units: t in R/c, y in R (y_mean_2R in the diameter 2R, as the paper's Fig. 4)\n");
+    fprintf(fp, "t,y_mean,y_mean_2R");
+    for (int k = 0; k < r.samples; k++) fprintf(fp, ",y_%d", k);
+    fputc('\n', fp);
+    for (int i = 0; i < r.nt; i++) {
+      fprintf(fp, "%.17g,%.17g,%.17g", r.t[i] / tu, r.ymean[i] / lu, r.ymean[i] / (2 * lu));
+      for (int k = 0; k < r.samples; k++) fprintf(fp, ",%.17g", r.y[(size_t)k * r.nt + i] / lu);
+      fputc('\n', fp);
+    }
+    if ((rc = di_outfile_commit(&fo, &err))) { di_compress_result_free(&r); di_body_free(b); return cli_report("compress", &err); }
+  }
+  printf("model            %s (%s %d), g = %g c^2/R, T = %g, %d samples, %.2f s\n", b->model->name, lattice ? "points" : "modes",
+         di_body_size(b), g, o.temperature, r.samples, r.elapsed_s);
+  printf("y_eq             %.10g R (start %.10g R)\n", m->y_eq / lu, r.y_start / lu);
+  if (m->ncross > 0) {
+    printf("period           %.8g +- %.2g R/c (%d upward crossings of y_eq)\n", m->period / tu, m->period_err / tu, m->ncross);
+    printf("rigid estimate   %.8g R/c (2 pi / sqrt(a0 g)); with Hertz compliance in series %.8g R/c\n", p_rigid, p_series);
+    printf("amplitude        first %.6g R, last %.6g R; decay rate %.4g +- %.2g c/R (%.3g per period)\n", m->amp_first / lu,
+           m->amp_last / lu, m->decay * tu, m->decay_err * tu, m->decay_per_period);
+  } else
+    printf("period           not measurable (fewer than 3 crossings; use a longer --tmax)\n");
+  printf("energy error     %.3g (max relative over samples)\n", emax);
+  di_compress_result_free(&r);
+  di_body_free(b);
+  return 0;
 }

@@ -65,6 +65,27 @@ double di_lattice_spring_energy(const struct di_lattice *L, const double *q);
 /* Number of elementary triangles whose signed area is negative (flipped). */
 int di_lattice_flipped(const struct di_lattice *L, const double *q);
 
+/* Residual (irreversible) deformation of a configuration q against the rest
+ * lattice, after removing the rigid motion (least-squares translation and
+ * rotation, 2D Kabsch).  Lengths in d0.  On a vibrating body this is the
+ * instantaneous deformation: compare with a non-plastic run (the elastic floor). */
+struct di_lattice_residual {
+  int flipped;          /* triangles with negative signed area */
+  double rim_rms, rim_max;   /* RMS and max |u . r0^| of the rim points (radial residual displacement) */
+  double circle_rms, circle_max; /* RMS and max |distance to the best-fit circle (Kasa) - its radius| of the rim */
+  double circle_rms0;   /* the same for the rest rim (the lattice's own roughness; the floor of circle_rms) */
+  double circle_radius; /* radius of the best-fit circle (rest rim: see circle_radius0) */
+  double circle_radius0;
+  double disp_rms;      /* RMS residual displacement of all points */
+  int bonds_strained;   /* bonds with |length - d0| > bond_tol */
+  double bond_tol;      /* the threshold used */
+  double strain_max;    /* max |length - d0| over all bonds */
+  double rot;           /* rigid rotation removed, radians */
+  double dx, dy;        /* rigid translation removed (centroid shift) */
+};
+int di_lattice_residual(const struct di_lattice *L, const double *q, double bond_tol,
+                        struct di_lattice_residual *r, struct di_error *err);
+
 /* Continuum constants of the lattice (SPEC §2), in units of kappa, m, d0. */
 double di_lattice_young(void);       /* Y = 2 kappa / sqrt(3) */
 double di_lattice_density(void);     /* rho = 2 m / (sqrt(3) d0^2) */

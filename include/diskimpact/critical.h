@@ -1,0 +1,61 @@
+/* diskimpact/critical.h — the critical velocity v_cr(T) of model A (Figs. 8, 9),
+ * found by bracketing + bisection, not a dense grid.
+ *
+ * Operational definitions (stated in every output):
+ *  - DI_CRIT_FLIPS (default): v_cr is the lowest v at which a fraction >= frac
+ *    (default 1/2) of the ensemble (orientations x samples) ends the impact with
+ *    at least one flipped triangle (a plastic defect, SPEC §2);
+ *  - DI_CRIT_EDROP: the lowest v at which the ensemble-mean e falls below the
+ *    T = 0 orientation-mean e0(v) by more than k standard errors (default 3).
+ * Every evaluation reuses the same tasks (seed, task index k), so the samples
+ * are the same at every v (common random numbers): each sample has its own
+ * threshold, and the bracket closes on the frac-quantile of those thresholds.
+ * The criterion need not be monotone in v: the result is a bracket [v_lo, v_hi]
+ * with the criterion false at v_lo and true at v_hi, v_cr = its midpoint. */
+#ifndef DISKIMPACT_CRITICAL_H
+#define DISKIMPACT_CRITICAL_H
+
+#include "diskimpact/sweep.h"
+
+enum di_critical_criterion { DI_CRIT_FLIPS = 0, DI_CRIT_EDROP = 1 };
+
+#define DI_CRITICAL_MAXEVAL 64
+
+struct di_critical_spec {
+  struct di_sweep_spec ens;  /* body, impact options (temperature, seed), theta list, samples, threads; v ignored */
+  int criterion;             /* enum di_critical_criterion */
+  double frac;               /* DI_CRIT_FLIPS: fraction of plastic samples (0, 1], default 0.5 */
+  double k;                  /* DI_CRIT_EDROP: standard errors, default 3 */
+  double v_lo, v_hi;         /* initial bracket, internal units (v_lo < v_hi) */
+  double v_min, v_max;       /* the bracket may expand down to v_min and up to v_max */
+  double tol;                /* stop when v_hi - v_lo <= tol (internal units) */
+};
+
+/* One evaluation of the ensemble at speed v (internal units). */
+struct di_critical_eval {
+  double v;
+  int n, nfail;              /* successful and failed tasks */
+  double p_flip;             /* fraction with >= 1 flipped triangle after the impact */
+  double flips_mean;         /* mean number of flipped triangles */
+  double e_mean, e_std, e_sem;
+  double e0;                 /* T = 0 orientation mean (DI_CRIT_EDROP only, else NAN) */
+  int above;                 /* criterion met */
+};
+
+struct di_critical_result {
+  double v_cr, v_lo, v_hi;   /* midpoint and bracket, internal units */
+  int bracketed;             /* 1 if a bracket was found within [v_min, v_max] */
+  int nevals;
+  struct di_critical_eval ev[DI_CRITICAL_MAXEVAL];   /* in the order evaluated */
+  double elapsed_s;
+};
+
+void di_critical_spec_default(struct di_critical_spec *s);
+/* Evaluate the ensemble at one speed (bodies: one per orientation, di_sweep_bodies). */
+int di_critical_eval(const struct di_critical_spec *s, struct di_body *const *bodies, double v,
+                     struct di_critical_eval *ev, struct di_error *err);
+/* Bracket and bisect. bodies as above. */
+int di_critical_find(const struct di_critical_spec *s, struct di_body *const *bodies,
+                     struct di_critical_result *r, struct di_error *err);
+
+#endif

@@ -1,0 +1,140 @@
+/* Critical velocity by bracketing + bisection (diskimpact/critical.h). */
+#include "diskimpact/critical.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include <gsl/gsl_statistics_double.h>
+
+void di_critical_spec_default(struct di_critical_spec *s)
+{
+  memset(s, 0, sizeof *s);
+  s->criterion = DI_CRIT_FLIPS;
+  s->frac = 0.5;
+  s->k = 3.0;
+}
+
+static double now_s(void)
+{
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+/* Run the ensemble (or, with T = 0 and one sample, the deterministic orientation set) at v. */
+static int run_at(const struct di_sweep_spec *base, struct di_body *const *bodies, double v, double T, int samples,
+                  struct di_sweep_row **rows_out, int *nt, struct di_error *err)
+{
+  struct di_sweep_spec s = *base;
+  s.v = &v;
+  s.nv = 1;
+  s.samples = samples;
+  s.impact.temperature = T;
+  *nt = di_sweep_ntasks(&s);
+  struct di_sweep_row *rows = calloc((size_t)*nt, sizeof *rows);
+  if (!rows) return DI_FAIL(err, DI_ENOMEM, "out of memory for %d tasks", *nt);
+  int rc = di_sweep_run(&s, bodies, rows, NULL, NULL, NULL, err);
+  if (rc) { free(rows); return rc; }
+  *rows_out = rows;
+  return DI_OK;
+}
+
+int di_critical_eval(const struct di_critical_spec *cs, struct di_body *const *bodies, double v,
+                     struct di_critical_eval *ev, struct di_error *err)
+{
+  memset(ev, 0, sizeof *ev);
+  ev->v = v;
+  ev->e0 = NAN;
+  struct di_sweep_row *rows;
+  int nt, rc = run_at(&cs->ens, bodies, v, cs->ens.impact.temperature, cs->ens.samples, &rows, &nt, err);
+  if (rc) return rc;
+  double *e = malloc(sizeof(double) * (size_t)nt);
+  if (!e) { free(rows); return DI_FAIL(err, DI_ENOMEM, "out of memory"); }
+  int n = 0, nflip = 0;
+  double flips = 0.0;
+  for (int k = 0; k < nt; k++) {
+    if (rows[k].status) { ev->nfail++; continue; }
+    e[n++] = rows[k].res.e;
+    nflip += rows[k].res.defects > 0;
+    flips += rows[k].res.defects;
+  }
+  free(rows);
+  ev->n = n;
+  if (n * 2 < nt) {
+    free(e);
+    return DI_FAIL(err, DI_ENUMERIC, "critical velocity: %d of %d impacts failed at v = %g (internal units)", nt - n, nt, v);
+  }
+  ev->p_flip = (double)nflip / n;
+  ev->flips_mean = flips / n;
+  ev->e_mean = gsl_stats_mean(e, 1, n);
+  ev->e_std = n > 1 ? gsl_stats_sd_m(e, 1, n, ev->e_mean) : 0.0;
+  ev->e_sem = n > 1 ? ev->e_std / sqrt((double)n) : 0.0;
+  free(e);
+  if (cs->criterion == DI_CRIT_EDROP) {
+    rc = run_at(&cs->ens, bodies, v, 0.0, 1, &rows, &nt, err);
+    if (rc) return rc;
+    double s = 0.0;
+    int m = 0;
+    for (int k = 0; k < nt; k++)
+      if (!rows[k].status) { s += rows[k].res.e; m++; }
+    free(rows);
+    if (!m) return DI_FAIL(err, DI_ENUMERIC, "critical velocity: the T = 0 reference failed at v = %g", v);
+    ev->e0 = s / m;
+    ev->above = ev->e_mean < ev->e0 - cs->k * ev->e_sem;
+  } else {
+    ev->above = ev->p_flip >= cs->frac;
+  }
+  return DI_OK;
+}
+
+int di_critical_find(const struct di_critical_spec *cs, struct di_body *const *bodies,
+                     struct di_critical_result *r, struct di_error *err)
+{
+  memset(r, 0, sizeof *r);
+  double t0 = now_s();
+  if (!(cs->v_lo > 0.0 && cs->v_hi > cs->v_lo && cs->tol > 0.0))
+    return DI_FAIL(err, DI_EINVAL, "critical velocity: need 0 < v_lo < v_hi and tol > 0");
+  if (!(cs->frac > 0.0 && cs->frac <= 1.0)) return DI_FAIL(err, DI_EINVAL, "--fraction must be in (0, 1], got %g", cs->frac);
+  double vmin = cs->v_min > 0.0 ? fmin(cs->v_min, cs->v_lo) : cs->v_lo;
+  double vmax = cs->v_max > 0.0 ? fmax(cs->v_max, cs->v_hi) : cs->v_hi;
+  double lo = cs->v_lo, hi = cs->v_hi;
+  struct di_critical_eval *ev = r->ev;
+  int rc;
+#define EVAL(v) do { \
+    if (r->nevals >= DI_CRITICAL_MAXEVAL) return DI_FAIL(err, DI_ENUMERIC, "critical velocity: more than %d evaluations", DI_CRITICAL_MAXEVAL); \
+    if ((rc = di_critical_eval(cs, bodies, (v), &ev[r->nevals], err))) return rc; \
+    r->nevals++; } while (0)
+  /* lower end: the criterion must be false; step down geometrically (x 2/3) if not */
+  for (;;) {
+    EVAL(lo);
+    if (!ev[r->nevals - 1].above) break;
+    hi = lo;
+    if (lo <= vmin) { r->v_lo = NAN; r->v_hi = hi; r->v_cr = NAN; r->elapsed_s = now_s() - t0; return DI_OK; }
+    lo = fmax(vmin, lo * 2.0 / 3.0);
+  }
+  /* upper end: true; step up (x 3/2) if not */
+  if (hi > lo && hi != ev[r->nevals - 1].v) {
+    for (;;) {
+      EVAL(hi);
+      if (ev[r->nevals - 1].above) break;
+      lo = hi;
+      if (hi >= vmax) { r->v_lo = lo; r->v_hi = NAN; r->v_cr = NAN; r->elapsed_s = now_s() - t0; return DI_OK; }
+      hi = fmin(vmax, hi * 1.5);
+    }
+  }
+  r->bracketed = 1;
+  while (hi - lo > cs->tol) {
+    double mid = 0.5 * (lo + hi);
+    EVAL(mid);
+    if (ev[r->nevals - 1].above) hi = mid;
+    else lo = mid;
+  }
+#undef EVAL
+  r->v_lo = lo;
+  r->v_hi = hi;
+  r->v_cr = 0.5 * (lo + hi);
+  r->elapsed_s = now_s() - t0;
+  return DI_OK;
+}
