@@ -18,6 +18,8 @@ static const struct cli_opt impact_opts[] = {
   { "trace", "F.csv", "write t, COM height/velocity, wall force, compression per step" },
   { "trace-every", "K", "trace/dump stride in steps (default 10 for trace, 1000 for dump)" },
   { "dump", "F.lammpstrj", "model A: LAMMPS text dump of the points (OVITO/VMD)" },
+  { "final", "F.csv", "model A (Fig. 11): final positions (COM frame and rigid motion removed) and the initial circle" },
+  { "bond-tol", "X", "model A: a bond counts as strained when |length - d0| > X d0 after the impact (default 0.3)" },
   { NULL, NULL, NULL },
 };
 
@@ -55,6 +57,43 @@ static void observe(void *ctx, const struct di_body *b, const struct di_state *s
   }
 }
 
+/* Model A after the impact: residual deformation, optional final-position table. */
+struct finisher {
+  double bond_tol;
+  struct di_lattice_residual res;
+  int ok;
+  struct di_outfile *fin;
+};
+
+static void finish(void *ctx, const struct di_body *b, const struct di_state *s)
+{
+  struct finisher *f = ctx;
+  const struct di_lattice *L = (const struct di_lattice *)b;
+  struct di_error e = { 0 };
+  f->ok = di_lattice_residual(L, s->q, f->bond_tol, &f->res, &e) == 0;
+  if (!f->fin || !f->fin->fp || !f->ok) return;
+  FILE *fp = f->fin->fp;
+  const int N = L->npoints;
+  const double R = L->par.radius, cx = 0, cy = 0;
+  double mx = 0, my = 0;
+  for (int k = 0; k < N; k++) { mx += s->q[k]; my += s->q[N + k]; }
+  mx /= N; my /= N;
+  const double cp = cos(f->res.rot), sp = sin(f->res.rot);
+  fprintf(fp, "# final positions after the impact, lengths in R (= %.17g d0); the initial circle: centre (0, 0), radius 1\n", R);
+  fprintf(fp, "# x, y: relative to the final COM; xr, yr: rigid rotation (%.17g rad) removed; x0, y0: rest site; rim = 1 for rim points\n", f->res.rot);
+  fprintf(fp, "# residual: flipped %d, rim radial rms %.6g max %.6g d0, circle-fit rms %.6g (rest %.6g) d0, bonds |l - d0| > %g: %d\n",
+          f->res.flipped, f->res.rim_rms, f->res.rim_max, f->res.circle_rms, f->res.circle_rms0, f->bond_tol, f->res.bonds_strained);
+  fprintf(fp, "id,rim,x0,y0,x,y,xr,yr\n");
+  int r = 0;
+  for (int k = 0; k < N; k++) {
+    int isrim = r < L->nrim && L->rim[r] == k;
+    if (isrim) r++;
+    double x = s->q[k] - mx, y = s->q[N + k] - my;
+    fprintf(fp, "%d,%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", k + 1, isrim, (L->x0[k] - cx) / R, (L->y0[k] - cy) / R, x / R, y / R,
+            (cp * x + sp * y) / R, (-sp * x + cp * y) / R);
+  }
+}
+
 static void json_str(FILE *fp, const char *k, const char *v, int comma)
 {
   fprintf(fp, "\"%s\": \"%s\"%s", k, v, comma ? ", " : "");
@@ -75,6 +114,10 @@ int cmd_impact(int argc, char **argv)
   const char *trace = cli_str(&c, "trace", NULL), *dump = cli_str(&c, "dump", NULL);
   long every = cli_int(&c, "trace-every", 0, 1, 100000000);
   if (dump && bp.model != &di_model_lattice) cli_bad(&c, "--dump applies to --model lattice only");
+  const char *final = cli_str(&c, "final", NULL);
+  if (final && bp.model != &di_model_lattice) cli_bad(&c, "--final applies to --model lattice only");
+  struct di_outfile fin = { 0 };
+  struct finisher fz = { .bond_tol = cli_num(&c, "bond-tol", 0.3, 0.0, 0, 10.0, "a positive strain in d0"), .fin = &fin };
   if (c.rc) return cli_fail(&c);
 
   struct di_error err = { 0 };
@@ -102,11 +145,20 @@ int cmd_impact(int argc, char **argv)
     o.observe = observe;
     o.observe_ctx = &ob;
   }
+  if (bp.model == &di_model_lattice) {
+    if (final) {
+      if ((rc = di_outfile_open(&fin, final, &err))) goto fail;
+      di_write_provenance(fin.fp, argc, argv);
+    }
+    o.finish = finish;
+    o.finish_ctx = &fz;
+  }
 
   struct di_impact_result r;
   rc = di_impact_run(b, &o, &r, &err);
   if (rc) goto fail;
-  if ((rc = di_outfile_commit(&ob.trace, &err)) || (rc = di_outfile_commit(&ob.dump, &err))) goto fail;
+  if ((rc = di_outfile_commit(&ob.trace, &err)) || (rc = di_outfile_commit(&ob.dump, &err)) ||
+      (rc = di_outfile_commit(&fin, &err))) goto fail;
 
   const int lattice = bp.model == &di_model_lattice;
   const double tu = ob.tu;
@@ -121,7 +173,13 @@ int cmd_impact(int argc, char **argv)
       fprintf(fp, "\"n_points\": %d, \"plastic_flips\": %d, \"plastic_flips_max\": %d, \"radius_d0\": %.17g, \"theta_deg\": %.17g, \"wall\": \"%s\", \"a0\": %.17g, ",
               di_body_size(b), r.defects, r.defects_max, bp.lattice.radius, bp.lattice.theta * 180.0 / M_PI,
               bp.lattice.wall == DI_WALL_RIM ? "rim" : "all", bp.lattice.a0);
-    else
+    if (lattice && fz.ok)
+      fprintf(fp, "\"residual_rim_rms_d0\": %.17g, \"residual_rim_max_d0\": %.17g, \"residual_rim_rms_R\": %.17g, \"residual_rim_max_R\": %.17g, "
+                  "\"residual_circle_rms_d0\": %.17g, \"residual_circle_rms0_d0\": %.17g, \"residual_disp_rms_d0\": %.17g, "
+                  "\"bonds_strained\": %d, \"bond_tol_d0\": %.17g, \"bond_strain_max_d0\": %.17g, ",
+              fz.res.rim_rms, fz.res.rim_max, fz.res.rim_rms / bp.lattice.radius, fz.res.rim_max / bp.lattice.radius,
+              fz.res.circle_rms, fz.res.circle_rms0, fz.res.disp_rms, fz.res.bonds_strained, fz.bond_tol, fz.res.strain_max);
+    if (!lattice)
       fprintf(fp, "\"n_modes\": %d, \"nmax\": %d, \"kmax\": %.17g, \"sigma\": %.17g, \"a0\": %.17g, ",
               di_body_size(b), bp.modal.nmax, bp.modal.kmax, bp.modal.sigma, bp.modal.a0);
     fprintf(fp, "\"seed\": %llu, \"temperature\": %.17g, \"integrator\": \"%s\", \"dt\": %.17g, ",
@@ -140,6 +198,10 @@ int cmd_impact(int argc, char **argv)
     printf("peak force     %.8g M c^2/R\n", r.peak_force / ob.fu);
     printf("max compress.  %.8g R\n", r.max_h / ob.lu);
     if (lattice) printf("flipped tri.   %d after, %d max during\n", r.defects, r.defects_max);
+    if (lattice && fz.ok)
+      printf("residual       rim radial rms %.4g d0 (max %.4g d0 = %.4g R); circle fit rms %.4g d0 (rest %.4g); %d bonds |l - d0| > %g d0 (max %.3g)\n",
+             fz.res.rim_rms, fz.res.rim_max, fz.res.rim_max / bp.lattice.radius, fz.res.circle_rms, fz.res.circle_rms0,
+             fz.res.bonds_strained, fz.bond_tol, fz.res.strain_max);
     printf("energy error   %.3g (relative, max over the run)\n", r.energy_error);
     printf("steps          %zu (%s, dt = %g), %zu force evaluations, %.3f s\n", r.steps, o.scheme->name, o.dt,
            r.force_evals, r.elapsed_s);
@@ -149,6 +211,7 @@ int cmd_impact(int argc, char **argv)
 fail:
   di_outfile_abort(&ob.trace);
   di_outfile_abort(&ob.dump);
+  di_outfile_abort(&fin);
   di_body_free(b);
   return cli_report("impact", &err);
 }

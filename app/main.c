@@ -18,6 +18,7 @@ static const struct command commands[] = {
   { "modes", cmd_modes, "model B mode table: n, l, kR, omega R/c, rim values (CSV)" },
   { "spectrum", cmd_spectrum, "lattice Hessian frequencies against the continuum modes" },
   { "compress", cmd_compress, "COM height under a static field g (Fig. 4)" },
+  { "critical", cmd_critical, "model A critical velocity v_cr(T) by bisection; Fig. 8 scan, Fig. 9 fit" },
   { "hysteresis", cmd_hysteresis, "F_tot(h) during an impact, with the Hertz curve (Fig. 3)" },
   { "theory", cmd_theory, "hertz | quasistatic | contact-time | thermal | plastic" },
   { "extrapolate", cmd_extrapolate, "e extrapolated to a0 -> inf and N -> inf" },
@@ -51,6 +52,6 @@ int main(int argc, char **argv)
   }
   for (const struct command *c = commands; c->name; c++)
     if (strcmp(c->name, argv[1]) == 0) return c->run(argc, argv);
-  fprintf(stderr, "diskimpact: unknown command '%s'; expected one of impact, sweep, modes, spectrum, compress, hysteresis, theory, extrapolate, reproduce (see 'diskimpact --help')\n", argv[1]);
+  fprintf(stderr, "diskimpact: unknown command '%s'; expected one of impact, sweep, modes, spectrum, compress, critical, hysteresis, theory, extrapolate, reproduce (see 'diskimpact --help')\n", argv[1]);
   return 2;
 }

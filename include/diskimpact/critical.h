@@ -4,7 +4,7 @@
  * Operational definitions (stated in every output):
  *  - DI_CRIT_FLIPS (default): v_cr is the lowest v at which a fraction >= frac
  *    (default 1/2) of the ensemble (orientations x samples) ends the impact with
- *    at least one flipped triangle (a plastic defect, SPEC §2);
+ *    at least min_flips (default 1) flipped triangles (plastic defects, SPEC §2);
  *  - DI_CRIT_EDROP: the lowest v at which the ensemble-mean e falls below the
  *    T = 0 orientation-mean e0(v) by more than k standard errors (default 3).
  * Every evaluation reuses the same tasks (seed, task index k), so the samples
@@ -25,6 +25,7 @@ struct di_critical_spec {
   struct di_sweep_spec ens;  /* body, impact options (temperature, seed), theta list, samples, threads; v ignored */
   int criterion;             /* enum di_critical_criterion */
   double frac;               /* DI_CRIT_FLIPS: fraction of plastic samples (0, 1], default 0.5 */
+  int min_flips;             /* DI_CRIT_FLIPS: a sample is plastic with >= min_flips flipped triangles (default 1) */
   double k;                  /* DI_CRIT_EDROP: standard errors, default 3 */
   double v_lo, v_hi;         /* initial bracket, internal units (v_lo < v_hi) */
   double v_min, v_max;       /* the bracket may expand down to v_min and up to v_max */
@@ -35,7 +36,7 @@ struct di_critical_spec {
 struct di_critical_eval {
   double v;
   int n, nfail;              /* successful and failed tasks */
-  double p_flip;             /* fraction with >= 1 flipped triangle after the impact */
+  double p_flip;             /* fraction with >= min_flips flipped triangles after the impact */
   double flips_mean;         /* mean number of flipped triangles */
   double e_mean, e_std, e_sem;
   double e0;                 /* T = 0 orientation mean (DI_CRIT_EDROP only, else NAN) */
@@ -57,5 +58,13 @@ int di_critical_eval(const struct di_critical_spec *s, struct di_body *const *bo
 /* Bracket and bisect. bodies as above. */
 int di_critical_find(const struct di_critical_spec *s, struct di_body *const *bodies,
                      struct di_critical_result *r, struct di_error *err);
+
+/* Ensemble at each of v[0..nv-1] (Fig. 8 curves), with the T = 0 reference e0(v). */
+int di_critical_scan(const struct di_critical_spec *s, struct di_body *const *bodies, const double *v, int nv,
+                     struct di_critical_eval *out, struct di_error *err);
+/* Fig. 9: least squares v_cr = a T + b (gsl_fit_linear, unweighted); sa, sb the
+ * standard errors from the residual scatter (n >= 3; n = 2 gives sa = sb = NAN). */
+int di_critical_fit_linear(const double *T, const double *vcr, int n, double *a, double *b, double *sa,
+                           double *sb, double *cov_ab, struct di_error *err);
 
 #endif

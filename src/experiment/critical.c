@@ -6,6 +6,7 @@
 #include <string.h>
 #include <time.h>
 
+#include <gsl/gsl_fit.h>
 #include <gsl/gsl_statistics_double.h>
 
 void di_critical_spec_default(struct di_critical_spec *s)
@@ -13,6 +14,7 @@ void di_critical_spec_default(struct di_critical_spec *s)
   memset(s, 0, sizeof *s);
   s->criterion = DI_CRIT_FLIPS;
   s->frac = 0.5;
+  s->min_flips = 1;
   s->k = 3.0;
 }
 
@@ -57,7 +59,7 @@ int di_critical_eval(const struct di_critical_spec *cs, struct di_body *const *b
   for (int k = 0; k < nt; k++) {
     if (rows[k].status) { ev->nfail++; continue; }
     e[n++] = rows[k].res.e;
-    nflip += rows[k].res.defects > 0;
+    nflip += rows[k].res.defects >= (cs->min_flips > 0 ? cs->min_flips : 1);
     flips += rows[k].res.defects;
   }
   free(rows);
@@ -136,5 +138,32 @@ int di_critical_find(const struct di_critical_spec *cs, struct di_body *const *b
   r->v_hi = hi;
   r->v_cr = 0.5 * (lo + hi);
   r->elapsed_s = now_s() - t0;
+  return DI_OK;
+}
+
+int di_critical_scan(const struct di_critical_spec *cs, struct di_body *const *bodies, const double *v, int nv,
+                     struct di_critical_eval *out, struct di_error *err)
+{
+  struct di_critical_spec c = *cs;
+  c.criterion = DI_CRIT_EDROP;   /* so that e0(v) is computed too; 'above' then means the e-drop test */
+  for (int i = 0; i < nv; i++) {
+    int rc = di_critical_eval(&c, bodies, v[i], &out[i], err);
+    if (rc) return rc;
+  }
+  return DI_OK;
+}
+
+int di_critical_fit_linear(const double *T, const double *vcr, int n, double *a, double *b, double *sa,
+                           double *sb, double *cov_ab, struct di_error *err)
+{
+  if (n < 2) return DI_FAIL(err, DI_EINVAL, "linear fit of v_cr(T) needs at least 2 temperatures, got %d", n);
+  double c0, c1, c00, c01, c11, ss;
+  int st = gsl_fit_linear(T, 1, vcr, 1, (size_t)n, &c0, &c1, &c00, &c01, &c11, &ss);
+  if (st) return DI_FAIL(err, DI_ELIB, "gsl_fit_linear failed (status %d)", st);
+  *a = c1;
+  *b = c0;
+  *sa = n > 2 ? sqrt(c11) : NAN;
+  *sb = n > 2 ? sqrt(c00) : NAN;
+  *cov_ab = n > 2 ? c01 : NAN;
   return DI_OK;
 }
