@@ -110,7 +110,7 @@ int main(void)
   printf("  e(rk4, dt 1.6e-3) = %.15g\n", erk);
 
   /* 3. Quadrature convergence of e (node count on the half circle). */
-  int nqs[] = { 51, 101, 201 };
+  int nqs[] = { 75, 101, 201 };   /* 73 is the coarsest grid accepted for nmax 30, a0 500 */
   double eq[3];
   for (int i = 0; i < 3; i++) {
     struct di_body *bq = make(30, 30.0, nqs[i]);
@@ -121,6 +121,15 @@ int main(void)
   test_true(fabs(eq[0] - e1) > fabs(eq[1] - e1) && fabs(eq[1] - e1) > fabs(eq[2] - e1) - 1e-14,
             "quadrature error of e decreases monotonically with the node count");
   test_true(fabs(eq[1] - e1) < 1e-7 && fabs(eq[2] - e1) < 1e-11, "e converged to 1e-7 at 101 nodes, 1e-11 at 201");
+  test_true(fabs(eq[0] - e1) < 1e-5, "even the coarsest accepted grid (75 nodes) is within 1e-5 of the default");
+  {
+    struct di_modal_params p = { .nmax = 30, .kmax = 30.0, .sigma = 1.0 / 3.0, .a0 = 500.0, .nquad = 51 };
+    struct di_modal *m = NULL;
+    struct di_error e2 = { 0 };
+    test_true(di_modal_create(&p, &m, &e2) == DI_EINVAL && strstr(e2.msg, "too coarse"),
+              "a rim grid of 51 nodes (e off by 2.8e-6) is refused as too coarse");
+    di_modal_free(m);
+  }
 
   /* 4. Order of sym4 during contact (N small for speed): state error at t = 3. */
   {
