@@ -279,7 +279,7 @@ int cmd_sweep(int argc, char **argv)
     goto fail;
   }
   double elapsed = now_s() - pg.t0;
-  if (mpi.rank != 0) goto done;   /* rank 0 writes everything */
+  if (mpi.rank != 0) goto out;   /* rank 0 writes everything */
 
   int ndone = 0;
   for (int k = 0; k < nt; k++) ndone += rows[k].done;
@@ -317,7 +317,13 @@ int cmd_sweep(int argc, char **argv)
       }
     rc = EXIT_NUMERIC;
   }
-done:
+  goto out;
+fail:
+  di_outfile_abort(&fo);
+  di_outfile_abort(&fs);
+  di_outfile_abort(&fh);
+  rc = mpi.rank == 0 ? cli_report("sweep", &err) : (err.code == DI_EINVAL ? EXIT_BADINPUT : err.code);
+out:
   di_journal_close(pg.journal);
   free(sumpath);
   free(rows);
@@ -326,17 +332,4 @@ done:
   free(theta);
   sweep_mpi_finalize(&mpi);
   return rc;
-fail:
-  di_outfile_abort(&fo);
-  di_outfile_abort(&fs);
-  di_outfile_abort(&fh);
-  di_journal_close(pg.journal);
-  free(sumpath);
-  free(rows);
-  di_sweep_bodies_free(&s, bodies);
-  free(v);
-  free(theta);
-  int ex = mpi.rank == 0 ? cli_report("sweep", &err) : (err.code == DI_EINVAL ? EXIT_BADINPUT : err.code);
-  sweep_mpi_finalize(&mpi);
-  return ex;
 }

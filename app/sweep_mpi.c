@@ -46,32 +46,7 @@ void sweep_mpi_finalize(struct sweep_mpi *m)
   m->initialized = 0;
 }
 
-struct hand_out {
-  const int *todo;
-  int ntodo, pos;
-  int stopped;
-  int (*stop)(void *);
-  void *ctx;
-};
-
-static int hand_out_next(struct hand_out *h)
-{
-  int st;
-#pragma omp atomic read
-  st = h->stopped;
-  if (st) return -1;
-  if (h->stop && h->stop(h->ctx)) {
-#pragma omp atomic write
-    h->stopped = 1;
-    return -1;
-  }
-  int i;
-#pragma omp atomic capture
-  i = h->pos++;
-  return i < h->ntodo ? h->todo[i] : -1;
-}
-
-static void dispatcher(const struct sweep_mpi *m, struct hand_out *h, struct di_sweep_row *rows,
+static void dispatcher(const struct sweep_mpi *m, struct di_task_queue *h, struct di_sweep_row *rows,
                        void (*progress)(void *, int, const struct di_sweep_row *), void *ctx)
 {
   int byes = 0;
@@ -88,7 +63,7 @@ static void dispatcher(const struct sweep_mpi *m, struct hand_out *h, struct di_
     if (st.MPI_TAG == TAG_REQ) {
       int dummy;
       MPI_Recv(&dummy, 1, MPI_INT, st.MPI_SOURCE, TAG_REQ, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-      int k = hand_out_next(h);
+      int k = di_task_queue_next(h);
       MPI_Send(&k, 1, MPI_INT, st.MPI_SOURCE, TAG_TASK, MPI_COMM_WORLD);
     } else if (st.MPI_TAG == TAG_RESULT) {
       MPI_Recv(&msg, (int)sizeof msg, MPI_BYTE, st.MPI_SOURCE, TAG_RESULT, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
@@ -117,7 +92,7 @@ int sweep_mpi_run(const struct sweep_mpi *m, const struct di_sweep_spec *s, stru
     int ntodo = 0;
     for (int k = 0; k < nt; k++)
       if (!rows[k].done) todo[ntodo++] = k;
-    struct hand_out h = { .todo = todo, .ntodo = ntodo, .stop = stop, .ctx = ctx };
+    struct di_task_queue h = { .todo = todo, .ntodo = ntodo, .stop = stop, .ctx = ctx };
     /* thread 0 serves the other ranks (the only thread of rank 0 calling MPI);
      * the others compute */
 #pragma omp parallel num_threads(threads + 1)
@@ -127,7 +102,7 @@ int sweep_mpi_run(const struct sweep_mpi *m, const struct di_sweep_spec *s, stru
       } else {
         struct di_sweep_row row;
         for (;;) {
-          int k = hand_out_next(&h);
+          int k = di_task_queue_next(&h);
           if (k < 0) break;
           di_sweep_task_run(s, bodies, k, &row);
 #pragma omp critical(di_sweep_done)

@@ -24,7 +24,7 @@ foreach(src ${DI_SH_TESTS})
   get_filename_component(name ${src} NAME_WE)
   add_test(NAME ${name} COMMAND bash ${src})
   set_tests_properties(${name} PROPERTIES TIMEOUT 600
-    ENVIRONMENT "DI_BIN=$<TARGET_FILE:diskimpact_cli>;DI_SRC=${CMAKE_SOURCE_DIR};OMP_NUM_THREADS=2")
+    ENVIRONMENT "DI_BIN=$<TARGET_FILE:diskimpact_cli>;DI_LIB=$<TARGET_FILE:diskimpact>;DI_SRC=${CMAKE_SOURCE_DIR};OMP_NUM_THREADS=2")
 endforeach()
 
 # MPI tests exist only in the MPI build.

@@ -52,6 +52,18 @@ struct di_sweep_source {
   void (*done)(void *ctx, int k, struct di_sweep_row *row);
   void *ctx;
 };
+/* A todo list of task indices handed out by an atomic counter, shared by the
+ * local and the MPI sweeps. next() returns -1 once the list is exhausted or
+ * stop(ctx) became nonzero (then stopped is set). Thread-safe. */
+struct di_task_queue {
+  const int *todo;
+  int ntodo, pos;
+  int stopped;
+  int (*stop)(void *ctx);
+  void *ctx;
+};
+int di_task_queue_next(struct di_task_queue *q);
+
 /* Run tasks from src on `threads` OpenMP threads (0 = default) until next() says -1. */
 void di_sweep_run_source(const struct di_sweep_spec *s, struct di_body *const *bodies,
                          const struct di_sweep_source *src, int threads);

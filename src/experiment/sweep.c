@@ -74,30 +74,32 @@ void di_sweep_run_source(const struct di_sweep_spec *s, struct di_body *const *b
   }
 }
 
-/* The local source: a todo list walked by an atomic counter. */
-struct local_src {
-  const int *todo;
-  int ntodo, pos;
-  struct di_sweep_row *rows;
-  void (*progress)(void *, int, const struct di_sweep_row *);
-  void *ctx;
-  int (*stop)(void *);
-  int stopped;
-};
-
-static int local_next(void *vp)
+int di_task_queue_next(struct di_task_queue *q)
 {
-  struct local_src *l = vp;
-  if (l->stop && l->stop(l->ctx)) {
+  int st;
+#pragma omp atomic read
+  st = q->stopped;
+  if (st) return -1;
+  if (q->stop && q->stop(q->ctx)) {
 #pragma omp atomic write
-    l->stopped = 1;
+    q->stopped = 1;
     return -1;
   }
   int i;
 #pragma omp atomic capture
-  i = l->pos++;
-  return i < l->ntodo ? l->todo[i] : -1;
+  i = q->pos++;
+  return i < q->ntodo ? q->todo[i] : -1;
 }
+
+/* The local source: the queue, results stored in rows. */
+struct local_src {
+  struct di_task_queue q;
+  struct di_sweep_row *rows;
+  void (*progress)(void *, int, const struct di_sweep_row *);
+  void *ctx;
+};
+
+static int local_next(void *vp) { return di_task_queue_next(&((struct local_src *)vp)->q); }
 
 static void local_done(void *vp, int k, struct di_sweep_row *row)
 {
@@ -119,11 +121,12 @@ int di_sweep_run(const struct di_sweep_spec *s, struct di_body *const *bodies,
    * the speeds are given ascending, which balances the dynamic schedule */
   for (int k = 0; k < nt; k++)
     if (!rows[k].done) todo[ntodo++] = k;
-  struct local_src l = { .todo = todo, .ntodo = ntodo, .rows = rows, .progress = progress, .ctx = ctx, .stop = stop };
+  struct local_src l = { .q = { .todo = todo, .ntodo = ntodo, .stop = stop, .ctx = ctx }, .rows = rows,
+                         .progress = progress, .ctx = ctx };
   struct di_sweep_source src = { .next = local_next, .done = local_done, .ctx = &l };
   di_sweep_run_source(s, bodies, &src, s->threads);
   free(todo);
-  if (l.stopped) return DI_FAIL(err, DI_EINTR, "sweep interrupted");
+  if (l.q.stopped) return DI_FAIL(err, DI_EINTR, "sweep interrupted");
   return DI_OK;
 }
 
