@@ -1,0 +1,182 @@
+/* Wall force against deformation during one impact (Fig. 3): recording through
+ * the impact observer, loop areas, turning point against eq. (hertz), and the
+ * quasi-static curve of eq. (2d-quasi). Conventions: diskimpact/hysteresis.h. */
+#include "diskimpact/hysteresis.h"
+
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_odeiv2.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+struct rec {
+  struct di_hysteresis *hy;
+  double lu, tu, fu;   /* internal -> SPEC: length, time, force units */
+  double c;
+  int oom;
+};
+
+static void observe(void *ctx, const struct di_body *b, const struct di_state *s, const struct di_wall *w,
+                    double ycom, double vycom, double h)
+{
+  struct rec *r = ctx;
+  struct di_hysteresis *hy = r->hy;
+  if (r->oom) return;
+  if (hy->n == hy->cap) {
+    size_t cap = hy->cap ? 2 * hy->cap : 4096;
+    struct di_hyst_point *p = realloc(hy->p, cap * sizeof *p);
+    if (!p) { r->oom = 1; return; }
+    hy->p = p;
+    hy->cap = cap;
+  }
+  /* approach holds -y0 for now; the offset is fixed once the peak is known */
+  hy->p[hy->n++] = (struct di_hyst_point){ .t = s->t / r->tu, .force = w->force / r->fu, .h_own = h / r->lu,
+                                           .approach = -ycom / r->lu, .ymin = w->ymin / r->lu, .vy = vycom / r->c };
+}
+
+double di_hysteresis_area(const struct di_hysteresis *hy, int which)
+{
+  /* ∮ F dx = sum over steps of (F_k + F_{k+1})/2 (x_{k+1} - x_k): compression branch (dx > 0)
+   * minus restitution branch, since F ~ 0 at both ends. */
+  double a = 0.0;
+  for (size_t k = 0; k + 1 < hy->n; k++) {
+    const struct di_hyst_point *p = &hy->p[k], *q = &hy->p[k + 1];
+    double dx = which == 0 ? q->h_own - p->h_own : which == 1 ? q->approach - p->approach : q->ymin - p->ymin;
+    a += 0.5 * (p->force + q->force) * dx;
+  }
+  return a;
+}
+
+static double hertz_or_max(const struct di_hertz *hz, double h)
+{
+  double F;
+  struct di_error e2;
+  di_hertz_force(hz, h, &F, &e2);  /* h > h_max: F_max (flagged by the caller through h_max) */
+  return F;
+}
+
+int di_hysteresis_run(const struct di_body *b, const struct di_impact_opts *o, const struct di_hertz *hz,
+                      struct di_hysteresis *hy, struct di_error *err)
+{
+  memset(hy, 0, sizeof *hy);
+  struct rec r = { .hy = hy, .lu = b->radius, .tu = b->radius / b->c, .c = b->c };
+  r.fu = b->mass * b->c * b->c / b->radius;
+  struct di_impact_opts oo = *o;
+  oo.observe = observe;
+  oo.observe_ctx = &r;
+  oo.observe_stride = 1;
+  int rc = di_impact_run(b, &oo, &hy->res, err);
+  if (rc == DI_OK && r.oom) rc = DI_FAIL(err, DI_ENOMEM, "out of memory recording the hysteresis trace");
+  if (rc) {
+    di_hysteresis_free(hy);
+    return rc;
+  }
+  if (hy->n < 3) {
+    di_hysteresis_free(hy);
+    return DI_FAIL(err, DI_ENUMERIC, "hysteresis: only %zu steps recorded", hy->n);
+  }
+  hy->v = hy->res.v_in / b->c;
+  hy->e = hy->res.e;
+  hy->loss = 0.5 * (1.0 - hy->e * hy->e) * hy->v * hy->v;  /* M = 1 */
+
+  size_t kmax = 0, kpk = 0;
+  for (size_t k = 0; k < hy->n; k++) {
+    if (hy->p[k].h_own > hy->p[kmax].h_own) kmax = k;
+    if (hy->p[k].force > hy->p[kpk].force) kpk = k;
+  }
+  hy->peak_force = hy->p[kpk].force;
+  /* offset of the approach: d = 0 at the first step with F above contact_frac x peak */
+  double thr = o->contact_frac * hy->peak_force, off = hy->p[0].approach;
+  for (size_t k = 0; k < hy->n; k++)
+    if (hy->p[k].force > thr) { off = hy->p[k].approach; break; }
+  for (size_t k = 0; k < hy->n; k++) hy->p[k].approach -= off;
+
+  hy->area_own = di_hysteresis_area(hy, 0);
+  hy->area_approach = di_hysteresis_area(hy, 1);
+  hy->area_give = di_hysteresis_area(hy, 2);
+  hy->h_max = hy->p[kmax].h_own;
+  hy->t_turn = hy->p[kmax].t;
+  hy->force_turn = hy->p[kmax].force;
+  hy->hertz_turn = hertz_or_max(hz, hy->h_max);
+  hy->turn_dev = hy->force_turn / hy->hertz_turn - 1.0;
+  /* COM turning point: vy crosses from - to + (linear interpolation between steps) */
+  hy->force_vturn = hy->h_vturn = hy->hertz_vturn = NAN;
+  for (size_t k = 0; k + 1 < hy->n; k++) {
+    const struct di_hyst_point *p = &hy->p[k], *q = &hy->p[k + 1];
+    if (p->vy < 0.0 && q->vy >= 0.0) {
+      double s = -p->vy / (q->vy - p->vy);
+      hy->force_vturn = p->force + s * (q->force - p->force);
+      hy->h_vturn = p->h_own + s * (q->h_own - p->h_own);
+      hy->hertz_vturn = hertz_or_max(hz, hy->h_vturn);
+      break;
+    }
+  }
+  return DI_OK;
+}
+
+void di_hysteresis_free(struct di_hysteresis *hy)
+{
+  free(hy->p);
+  hy->p = NULL;
+  hy->n = hy->cap = 0;
+}
+
+/* ---- quasi-static curve, eq. (2d-quasi) in SPEC units ---- */
+
+static int qs_rhs(double t, const double y[], double f[], void *par)
+{
+  const double A = *(const double *)par, h = y[0];
+  f[0] = y[1];
+  f[1] = h > 0.0 ? -(h + A * y[1]) / log(4.0 / h) : 0.0;
+  return GSL_SUCCESS;
+}
+
+int di_qs2d_curve(double v, double e_target, int n, double *A_out, double *h, double *F, struct di_error *err)
+{
+  if (!(v > 0.0 && v < 1.0) || n < 2 || !(e_target > 0.0))
+    return DI_FAIL(err, DI_EINVAL, "quasi-static curve: need 0 < v < 1, e > 0 and n >= 2 (got v = %g, e = %g, n = %d)",
+                   v, e_target, n);
+  struct di_qs_opts qo;
+  di_qs_default(&qo);
+  struct di_qs_result qr;
+  double A = 0.0;
+  if (e_target < 1.0) {
+    /* e(A) decreases with A: bisection in ln A on [1e-16, 1e3] */
+    double lo = log(1e-16), hi = log(1e3);
+    qo.A = exp(hi);
+    int rc = di_qs2d_run(v, &qo, &qr, err);
+    if (rc) return rc;
+    if (qr.e > e_target)
+      return DI_FAIL(err, DI_EINVAL, "quasi-static curve: e = %g is below the largest reachable e(A = 1e3) = %g", e_target, qr.e);
+    for (int it = 0; it < 80; it++) {
+      double mid = 0.5 * (lo + hi);
+      qo.A = exp(mid);
+      if ((rc = di_qs2d_run(v, &qo, &qr, err))) return rc;
+      if (qr.e > e_target) lo = mid; else hi = mid;
+    }
+    A = exp(0.5 * (lo + hi));
+  }
+  qo.A = A;
+  int rc = di_qs2d_run(v, &qo, &qr, err);
+  if (rc) return rc;
+  double par = A;
+  gsl_odeiv2_system sys = { qs_rhs, NULL, 2, &par };
+  gsl_odeiv2_driver *d = gsl_odeiv2_driver_alloc_y_new(&sys, gsl_odeiv2_step_rk8pd, 1e-9, 1e-14, 1e-12);
+  if (!d) return DI_FAIL(err, DI_ENOMEM, "quasi-static curve: out of memory");
+  double t = 0.0, y[2] = { 0.0, v };
+  h[0] = 0.0;
+  F[0] = 0.0;
+  for (int i = 1; i < n; i++) {
+    double ti = qr.tau * i / (n - 1);
+    int s = gsl_odeiv2_driver_apply(d, &t, ti, y);
+    if (s != GSL_SUCCESS) {
+      gsl_odeiv2_driver_free(d);
+      return DI_FAIL(err, DI_ELIB, "quasi-static curve: GSL odeiv2 failed (%s) at t = %g", gsl_strerror(s), t);
+    }
+    h[i] = y[0];
+    F[i] = y[0] > 0.0 ? (y[0] + A * y[1]) / log(4.0 / y[0]) : 0.0;
+  }
+  gsl_odeiv2_driver_free(d);
+  if (A_out) *A_out = A;
+  return DI_OK;
+}
