@@ -1,12 +1,174 @@
-/* diskimpact extrapolate: not implemented yet (placeholder so the command table is stable). */
+/* diskimpact extrapolate: model B's e at one speed on a grid of wall stiffnesses a0
+ * and mode cutoffs K (nmax = kmax = K, N modes), extrapolated to a0 -> inf (linear in
+ * 1/(a0 R)) and then N -> inf (linear in 1/sqrt(N)), as Gerl & Zippelius (1999) suggest.
+ * Step 1, for each K: gsl_fit_linear of e against 1/(a0 R) -> e_inf(K) +- err (scatter).
+ * Step 2: gsl_fit_wlinear of e_inf(K) against 1/sqrt(N) with weights 1/err^2 -> e_inf.
+ * Also the plain N-extrapolation at every a0 (the other order), to show the order matters
+ * little when both laws hold. */
+#include <math.h>
+#include <omp.h>
 #include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
 
+#include "cli.h"
 #include "commands.h"
+#include "diskimpact/body.h"
+#include "diskimpact/extrapolate.h"
+#include "diskimpact/io.h"
+
+static const struct cli_opt ext_opts[] = {
+  { "v", "V", "impact speed in c (default 0.1)" },
+  { "a0", "LIST", "wall stiffnesses in 1/R (default 250,500,1000,2000)" },
+  { "nk", "LIST", "mode cutoffs K: nmax = kmax = K (default 30,40,50,60)" },
+  { "sigma", "S", "Poisson's ratio (default 1/3)" },
+  { "dt", "X", "time step in R/c at a0 <= 500; scaled by 500/a0 above (default 5e-3, sym4)" },
+  { "threads", "K", "OpenMP threads (default: all cores)" },
+  { "out", "F.csv", "grid table and fits as CSV" },
+  { NULL, NULL, NULL },
+};
+
+struct cell {
+  double a0;
+  int K, nmodes, status;
+  double e, energy_error;
+  char msg[512];
+};
 
 int cmd_extrapolate(int argc, char **argv)
 {
-  (void)argc;
-  (void)argv;
-  fprintf(stderr, "diskimpact extrapolate: not available in this build yet\n");
-  return 2;
+  struct cli c;
+  int rc = cli_parse(&c, "extrapolate", ext_opts, "[--v 0.1] [--a0 LIST] [--nk LIST] [--out F.csv]", argc, argv, 2);
+  if (rc) return rc < 0 ? 0 : rc;
+  struct di_error err = { 0 };
+  double v = cli_num(&c, "v", 0.1, 0.0, 0, 0.999, "a speed in units of c with 0 < V < 1");
+  double sigma = cli_num(&c, "sigma", 1.0 / 3.0, -1.0, 0, 0.999999, "a Poisson's ratio strictly between -1 and 1");
+  double dt0 = cli_num(&c, "dt", 5e-3, 0.0, 0, 1.0, "a positive time step in R/c, at most 1");
+  int threads = (int)cli_int(&c, "threads", 0, 1, 1024);
+  const char *out = cli_str(&c, "out", NULL);
+  double *a0 = NULL, *nk = NULL;
+  int na = 0, nn = 0;
+  if (!c.rc && di_parse_list("--a0", cli_str(&c, "a0", "250,500,1000,2000"), 0.0, 1e6, &a0, &na, &err)) cli_bad(&c, "%s", err.msg);
+  if (!c.rc && di_parse_list("--nk", cli_str(&c, "nk", "30,40,50,60"), 1.0, 400.0, &nk, &nn, &err)) cli_bad(&c, "%s", err.msg);
+  if (!c.rc && (na < 2 || nn < 2)) cli_bad(&c, "--a0 and --nk need at least 2 values each (3 or more for an error estimate)");
+  for (int j = 0; !c.rc && j < nn; j++)
+    if (nk[j] != floor(nk[j])) cli_bad(&c, "--nk: %g is not a whole number", nk[j]);
+  if (c.rc) {
+    free(a0);
+    free(nk);
+    return cli_fail(&c);
+  }
+  const int ncell = na * nn;
+  struct cell *cell = calloc((size_t)ncell, sizeof *cell);
+  const struct di_scheme *sym4 = di_scheme_find("sym4");
+  if (threads > 0) omp_set_num_threads(threads);
+#pragma omp parallel for schedule(dynamic)
+  for (int k = 0; k < ncell; k++) {
+    struct cell *x = &cell[k];
+    x->a0 = a0[k % na];
+    x->K = (int)nk[k / na];
+    struct di_body_params bp;
+    memset(&bp, 0, sizeof bp);
+    bp.model = &di_model_modal;
+    bp.modal = (struct di_modal_params){ .nmax = x->K, .kmax = x->K, .sigma = sigma, .a0 = x->a0 };
+    struct di_error e2 = { 0 };
+    struct di_body *b = NULL;
+    x->status = di_body_create(&bp, &b, &e2);
+    if (!x->status) {
+      x->nmodes = di_body_size(b);
+      struct di_impact_opts o;
+      di_impact_opts_default(&o);
+      o.scheme = sym4;
+      o.dt = dt0 * fmin(1.0, 500.0 / x->a0);  /* the wall's stiffness sets the fastest time scale */
+      o.v = v * b->c;
+      struct di_impact_result r;
+      x->status = di_impact_run(b, &o, &r, &e2);
+      if (!x->status) {
+        x->e = r.e;
+        x->energy_error = r.energy_error;
+      }
+      di_body_free(b);
+    }
+    if (x->status) snprintf(x->msg, sizeof x->msg, "%s", e2.msg);
+  }
+  for (int k = 0; k < ncell; k++)
+    if (cell[k].status) {
+      rc = DI_FAIL(&err, cell[k].status, "a0 = %g, K = %d: %s", cell[k].a0, cell[k].K, cell[k].msg);
+      goto fail;
+    }
+
+  /* step 1: a0 -> inf at each K; step 2: N -> inf of those */
+  double *x = malloc(sizeof(double) * (size_t)(na + nn)), *y = malloc(sizeof(double) * (size_t)(na + nn));
+  double *eK = malloc(sizeof(double) * (size_t)nn), *wK = malloc(sizeof(double) * (size_t)nn), *xN = malloc(sizeof(double) * (size_t)nn);
+  struct di_linfit *fa = calloc((size_t)nn, sizeof *fa), *fn = calloc((size_t)na, sizeof *fn), fall;
+  int weights_ok = 1;
+  for (int j = 0; j < nn; j++) {
+    for (int i = 0; i < na; i++) {
+      x[i] = 1.0 / cell[j * na + i].a0;  /* 1/(a0 R), R = 1 */
+      y[i] = cell[j * na + i].e;
+    }
+    if ((rc = di_linfit(x, y, NULL, (size_t)na, &fa[j], &err))) goto fail2;
+    eK[j] = fa[j].c0;
+    xN[j] = 1.0 / sqrt((double)cell[j * na].nmodes);
+    wK[j] = isfinite(fa[j].c0_err) && fa[j].c0_err > 0 ? 1.0 / (fa[j].c0_err * fa[j].c0_err) : 0.0;
+    if (!(wK[j] > 0)) weights_ok = 0;
+  }
+  if ((rc = di_linfit(xN, eK, weights_ok ? wK : NULL, (size_t)nn, &fall, &err))) goto fail2;
+  for (int i = 0; i < na; i++) {
+    for (int j = 0; j < nn; j++) {
+      x[j] = xN[j];
+      y[j] = cell[j * na + i].e;
+    }
+    if ((rc = di_linfit(x, y, NULL, (size_t)nn, &fn[i], &err))) goto fail2;
+  }
+
+  /* the other order: N -> inf first, then a0 -> inf (unweighted: a cross-check of the ordering) */
+  struct di_linfit falt;
+  for (int i = 0; i < na; i++) {
+    x[i] = 1.0 / a0[i];
+    y[i] = fn[i].c0;
+  }
+  if ((rc = di_linfit(x, y, NULL, (size_t)na, &falt, &err))) goto fail2;
+  FILE *fps[2] = { stdout, NULL };
+  struct di_outfile fo = { 0 };
+  if (out) {
+    if ((rc = di_outfile_open(&fo, out, &err))) goto fail2;
+    fps[1] = fo.fp;
+    di_write_provenance(fo.fp, argc, argv);
+    fprintf(fo.fp, "# model modal, v %.17g c, sigma %.17g, integrator sym4, dt %.17g x min(1, 500/a0) R/c, T = 0; "
+                   "K = nmax = kmax; units: a0 in 1/R, e dimensionless\n", v, sigma, dt0);
+  }
+  for (int f = 0; f < 2; f++) {
+    FILE *fp = fps[f];
+    if (!fp) continue;
+    const char *pre = f ? "# " : "";
+    fprintf(fp, "%sstep 1 (a0 -> inf at each K, gsl_fit_linear in 1/(a0 R)):\n", pre);
+    for (int j = 0; j < nn; j++)
+      fprintf(fp, "%s  K %d, N %d: e_inf = %.10f +- %.2g (slope %.6g, chisq %.3g)\n", pre, (int)nk[j], cell[j * na].nmodes,
+              fa[j].c0, fa[j].c0_err, fa[j].c1, fa[j].chisq);
+    fprintf(fp, "%sstep 2 (N -> inf, gsl_fit_%slinear in 1/sqrt(N)): e(a0 -> inf, N -> inf) = %.10f +- %.2g (slope %.6g, chisq %.3g)\n",
+            pre, fall.weighted ? "w" : "", fall.c0, fall.c0_err, fall.c1, fall.chisq);
+    fprintf(fp, "%sother order (N -> inf at each a0, gsl_fit_linear in 1/sqrt(N)):\n", pre);
+    for (int i = 0; i < na; i++)
+      fprintf(fp, "%s  a0 %g: e_inf = %.10f +- %.2g (slope %.6g)\n", pre, a0[i], fn[i].c0, fn[i].c0_err, fn[i].c1);
+    fprintf(fp, "%s  then a0 -> inf: e = %.10f +- %.2g (difference to the main order %.2g: a measure of the cross term)\n", pre,
+            falt.c0, falt.c0_err, falt.c0 - fall.c0);
+  }
+  if (out) {
+    fprintf(fo.fp, "a0,K,n_modes,inv_a0R,inv_sqrtN,e,energy_error\n");
+    for (int k = 0; k < ncell; k++)
+      fprintf(fo.fp, "%.17g,%d,%d,%.17g,%.17g,%.17g,%.17g\n", cell[k].a0, cell[k].K, cell[k].nmodes, 1.0 / cell[k].a0,
+              1.0 / sqrt((double)cell[k].nmodes), cell[k].e, cell[k].energy_error);
+    fprintf(fo.fp, "# extrapolated,e_inf,e_inf_err\n# extrapolated,%.17g,%.17g\n", fall.c0, fall.c0_err);
+    if ((rc = di_outfile_commit(&fo, &err))) goto fail2;
+  }
+  printf("grid: %d a0 x %d K, e from %.10f to %.10f\n", na, nn, cell[0].e, cell[ncell - 1].e);
+  free(x); free(y); free(eK); free(wK); free(xN); free(fa); free(fn);
+  free(cell); free(a0); free(nk);
+  return 0;
+fail2:
+  free(x); free(y); free(eK); free(wK); free(xN); free(fa); free(fn);
+fail:
+  free(cell); free(a0); free(nk);
+  return cli_report("extrapolate", &err);
 }
