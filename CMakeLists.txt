@@ -50,6 +50,7 @@ add_executable(diskimpact_cli ${DI_APP_SOURCES})
 set_target_properties(diskimpact_cli PROPERTIES OUTPUT_NAME diskimpact)
 target_include_directories(diskimpact_cli PRIVATE ${CMAKE_BINARY_DIR}/generated ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(diskimpact_cli PRIVATE diskimpact)
+target_compile_definitions(diskimpact_cli PRIVATE DI_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 if(DI_ENABLE_MPI)
   find_package(MPI REQUIRED COMPONENTS C)

@@ -1,0 +1,254 @@
+/* Fig. 2: coefficient of restitution e(v) of model A (1459 points, a0 = 25/d0 = 500/R,
+ * orientations theta = pi n/72, error bar = standard deviation over orientations) and
+ * model B (N = 437 and 1189 presets, a0 = 500/R), T = 0. Checks the paper's statements:
+ * A and B agree for v > 0.1c, each decreases smoothly, no plastic deformation for
+ * v <= 0.2c, and B converges in N. Plastic impacts (residual flipped triangles,
+ * SPEC §2) are counted per speed and also excluded in a separate "elastic" mean. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <gsl/gsl_statistics_double.h>
+
+#include "reproduce.h"
+
+static const double v_full[] = { 0.005, 0.01, 0.02, 0.03, 0.05, 0.07, 0.08, 0.1, 0.12, 0.14,
+                                 0.15, 0.16, 0.18, 0.19, 0.2, 0.21, 0.22, 0.25, 0.28, 0.3 };
+static const double v_quick[] = { 0.01, 0.02, 0.05, 0.08, 0.1, 0.12, 0.15, 0.18, 0.2, 0.22, 0.25, 0.3 };
+static const int n_full[] = { 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12 };  /* theta = pi n/72 */
+static const int n_quick[] = { 3, 6, 9, 12 };
+
+/* One sweep: body parameters, scheme and dt, speeds in c; rows/bodies allocated here. */
+static int sweep(struct repro_ctx *rc, const struct di_body_params *bp, const char *scheme, double dt,
+                 const double *v, int nv, const double *theta, int nth, struct di_sweep_spec *s,
+                 struct di_body ***bodies, struct di_sweep_row **rows, double **vint, long done0, long total,
+                 struct di_error *err)
+{
+  memset(s, 0, sizeof *s);
+  s->body = *bp;
+  di_impact_opts_default(&s->impact);
+  s->impact.scheme = di_scheme_find(scheme);
+  s->impact.dt = dt;
+  s->impact.seed = 1;
+  s->theta = theta;
+  s->ntheta = nth;
+  s->samples = 1;
+  s->threads = rc->threads;
+  s->nv = nv;
+  *rows = NULL;
+  *vint = NULL;
+  int r = di_sweep_bodies(s, bodies, err);
+  if (r) return r;
+  *vint = malloc(sizeof(double) * (size_t)nv);
+  *rows = calloc((size_t)di_sweep_ntasks(s), sizeof **rows);
+  if (!*vint || !*rows) return DI_FAIL(err, DI_ENOMEM, "out of memory");
+  for (int i = 0; i < nv; i++) (*vint)[i] = v[i] * (*bodies)[0]->c;
+  s->v = *vint;
+  return repro_sweep(rc, s, *bodies, *rows, done0, total, err);
+}
+
+struct stats {
+  int n, nfail, plastic, plastic_during, nel;
+  double mean, sd, el_mean, el_sd, min, max, tau, eerr;
+};
+
+static void stats_of(const struct di_sweep_spec *s, const struct di_sweep_row *rows, int iv, double tu, struct stats *st)
+{
+  const int m = s->ntheta * s->samples;
+  double e[128], el[128], tau[128];
+  memset(st, 0, sizeof *st);
+  st->min = INFINITY;
+  st->max = -INFINITY;
+  for (int j = 0; j < m && j < 128; j++) {
+    const struct di_sweep_row *r = &rows[iv * m + j];
+    if (r->status) { st->nfail++; continue; }
+    e[st->n] = r->res.e;
+    tau[st->n] = r->res.contact_time / tu;
+    st->n++;
+    if (r->res.e < st->min) st->min = r->res.e;
+    if (r->res.e > st->max) st->max = r->res.e;
+    if (r->res.energy_error > st->eerr) st->eerr = r->res.energy_error;
+    if (r->res.defects > 0) st->plastic++;
+    else el[st->nel++] = r->res.e;
+    if (r->res.defects_max > 0) st->plastic_during++;
+  }
+  st->mean = st->n ? gsl_stats_mean(e, 1, st->n) : NAN;
+  st->sd = st->n > 1 ? gsl_stats_sd_m(e, 1, st->n, st->mean) : 0.0;
+  st->el_mean = st->nel ? gsl_stats_mean(el, 1, st->nel) : NAN;
+  st->el_sd = st->nel > 1 ? gsl_stats_sd_m(el, 1, st->nel, st->el_mean) : 0.0;
+  st->tau = st->n ? gsl_stats_mean(tau, 1, st->n) : NAN;
+}
+
+/* Number of rises e[i+1] > e[i] (+ tol) over i in [0, n-1) restricted to v <= vmax, and the largest rise. */
+static int rises(const double *v, const double *e, int n, double vmax, double *maxrise)
+{
+  int k = 0;
+  *maxrise = 0.0;
+  for (int i = 0; i + 1 < n; i++) {
+    if (v[i + 1] > vmax || !isfinite(e[i]) || !isfinite(e[i + 1])) continue;
+    double d = e[i + 1] - e[i];
+    if (d > 1e-12) k++;
+    if (d > *maxrise) *maxrise = d;
+  }
+  return k;
+}
+
+int fig2_run(struct repro_ctx *rc, const struct repro_figure *f, struct di_error *err)
+{
+  const double *v = rc->quick ? v_quick : v_full;
+  const int nv = rc->quick ? (int)(sizeof v_quick / sizeof *v) : (int)(sizeof v_full / sizeof *v);
+  const int *nn = rc->quick ? n_quick : n_full;
+  const int nth = rc->quick ? (int)(sizeof n_quick / sizeof *n_quick) : (int)(sizeof n_full / sizeof *n_full);
+  const char *schemeA = rc->quick ? "sym4" : "rk4";
+  double theta[12];
+  for (int i = 0; i < nth; i++) theta[i] = M_PI * nn[i] / 72.0;
+  const struct di_scheme *scA = di_scheme_find(schemeA), *scB = di_scheme_find("sym4");
+  const double dtA = scA->dt_default_lattice, dtB = scB->dt_default_modal;
+
+  struct di_body_params bpA, bpB[2];
+  memset(&bpA, 0, sizeof bpA);
+  bpA.model = &di_model_lattice;
+  bpA.lattice = (struct di_lattice_params){ .radius = 20.0, .a0 = 25.0, .wall = DI_WALL_ALL, .disorder_seed = 1 };
+  const int nmk[2] = { 30, 50 };
+  for (int m = 0; m < 2; m++) {
+    memset(&bpB[m], 0, sizeof bpB[m]);
+    bpB[m].model = &di_model_modal;
+    bpB[m].modal = (struct di_modal_params){ .nmax = nmk[m], .kmax = nmk[m], .sigma = 1.0 / 3.0, .a0 = 500.0 };
+  }
+  const long total = (long)nv * nth + 2L * nv;
+  struct di_sweep_spec sA, sB[2];
+  struct di_body **bA = NULL, **bB[2] = { NULL, NULL };
+  struct di_sweep_row *rA = NULL, *rB[2] = { NULL, NULL };
+  double *vA = NULL, *vB[2] = { NULL, NULL };
+  struct di_outfile fo = { 0 }, ft = { 0 };
+  struct stats *stA = calloc((size_t)nv, sizeof *stA), *stB[2] = { calloc((size_t)nv, sizeof *stA), calloc((size_t)nv, sizeof *stA) };
+  double *eA = malloc(sizeof(double) * nv), *eAel = malloc(sizeof(double) * nv), *eB[2] = { malloc(sizeof(double) * nv), malloc(sizeof(double) * nv) };
+  int r = 0;
+  memset(&sA, 0, sizeof sA);
+  memset(sB, 0, sizeof sB);
+  if (!stA || !stB[0] || !stB[1] || !eA || !eAel || !eB[0] || !eB[1]) { r = DI_FAIL(err, DI_ENOMEM, "out of memory"); goto out; }
+  double theta0 = 0.0;
+  if ((r = sweep(rc, &bpA, schemeA, dtA, v, nv, theta, nth, &sA, &bA, &rA, &vA, 0, total, err))) goto out;
+  for (int m = 0; m < 2; m++)
+    if ((r = sweep(rc, &bpB[m], "sym4", dtB, v, nv, &theta0, 1, &sB[m], &bB[m], &rB[m], &vB[m], (long)nv * nth + (long)m * nv, total, err))) goto out;
+  int nmodes[2] = { di_body_size(bB[0][0]), di_body_size(bB[1][0]) };
+  const double tuA = bA[0]->radius / bA[0]->c;
+  int plastic_total = 0, plastic_le02 = 0, failed = 0, tasksA = nv * nth;
+  double v_first_plastic = NAN;
+  for (int i = 0; i < nv; i++) {
+    stats_of(&sA, rA, i, tuA, &stA[i]);
+    for (int m = 0; m < 2; m++) stats_of(&sB[m], rB[m], i, 1.0, &stB[m][i]);
+    eA[i] = stA[i].mean;
+    eAel[i] = stA[i].el_mean;
+    for (int m = 0; m < 2; m++) eB[m][i] = stB[m][i].mean;
+    plastic_total += stA[i].plastic;
+    if (v[i] <= 0.2 + 1e-12) plastic_le02 += stA[i].plastic;
+    if (stA[i].plastic && !isfinite(v_first_plastic)) v_first_plastic = v[i];
+    failed += stA[i].nfail + stB[0][i].nfail + stB[1][i].nfail;
+  }
+
+  /* ---- CSV: one row per speed ---- */
+  if ((r = repro_csv_open(rc, f, &fo, err))) goto out;
+  FILE *fp = fo.fp;
+  fprintf(fp, "# model A: lattice, radius 20 d0 (%d points), a0 25 /d0 (= 500/R), wall all, integrator %s, dt %.17g sqrt(m/kappa), "
+              "T 0, seed 1, orientations theta = pi n/72 with n =", di_body_size(bA[0]), schemeA, dtA);
+  for (int i = 0; i < nth; i++) fprintf(fp, " %d", nn[i]);
+  fprintf(fp, "\n# model B: modal, presets 437 (nmax 30, kmax 30 -> %d modes) and 1189 (nmax 50, kmax 50 -> %d modes), a0 500 /R, "
+              "sigma 1/3, integrator sym4, dt %.17g R/c, T 0\n", nmodes[0], nmodes[1], dtB);
+  fprintf(fp, "# protocol: impact.h defaults (start/end where wall energy = 1e-12 KE, contact = wall force > 0.01 peak); "
+              "plastic = flipped triangles remaining after the impact; eA_elastic_* = over the impacts without them\n");
+  fprintf(fp, "# units: v in c, tau in R/c\n");
+  fprintf(fp, "v,eA_mean,eA_std,eA_n,eA_failed,eA_plastic,eA_plastic_during,eA_elastic_mean,eA_elastic_std,eA_min,eA_max,"
+              "tauA_mean,eB437,eB1189,tauB437,tauB1189,energy_error_max\n");
+  for (int i = 0; i < nv; i++) {
+    const struct stats *a = &stA[i];
+    double eemax = fmax(a->eerr, fmax(stB[0][i].eerr, stB[1][i].eerr));
+    fprintf(fp, "%.17g,%.17g,%.17g,%d,%d,%d,%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", v[i], a->mean,
+            a->sd, a->n, a->nfail, a->plastic, a->plastic_during, a->el_mean, a->el_sd, a->min, a->max, a->tau, stB[0][i].mean,
+            stB[1][i].mean, stB[0][i].tau, stB[1][i].tau, eemax);
+  }
+  /* per-task model-A rows, for the plastic flags */
+  {
+    char path[4096];
+    snprintf(path, sizeof path, "%s/%s_tasks.csv", rc->dir, f->stem);
+    if ((r = di_outfile_open(&ft, path, err))) goto out;
+    di_write_provenance(ft.fp, rc->argc, rc->argv);
+    fprintf(ft.fp, "# model A tasks of %s.csv (same parameters); theta in degrees, contact_time in R/c\n", f->stem);
+    fprintf(ft.fp, "v,theta,status,e,contact_time,energy_error,flips_after,flips_max\n");
+    for (int k = 0; k < tasksA; k++) {
+      const struct di_sweep_row *x = &rA[k];
+      fprintf(ft.fp, "%.17g,%.17g,%s,%.17g,%.17g,%.17g,%d,%d\n", v[x->iv], theta[x->itheta] * 180.0 / M_PI,
+              x->status ? "failed" : "ok", x->res.e, x->res.contact_time / tuA, x->res.energy_error, x->res.defects,
+              x->res.defects_max);
+    }
+  }
+
+  /* ---- report ---- */
+  double dhi = 0, dhi_el = 0, dlo = 0, d437 = 0, vdhi = NAN, vdlo = NAN;
+  for (int i = 0; i < nv; i++) {
+    double d = fabs(eA[i] - eB[1][i]);
+    if (v[i] > 0.1 + 1e-12) {
+      if (d > dhi) { dhi = d; vdhi = v[i]; }
+      if (isfinite(eAel[i]) && fabs(eAel[i] - eB[1][i]) > dhi_el) dhi_el = fabs(eAel[i] - eB[1][i]);
+    } else if (d > dlo) { dlo = d; vdlo = v[i]; }
+    if (fabs(eB[0][i] - eB[1][i]) > d437) d437 = fabs(eB[0][i] - eB[1][i]);
+  }
+  double mr[4];
+  int nr[4] = { rises(v, eA, nv, 1.0, &mr[0]), rises(v, eAel, nv, 0.2 + 1e-12, &mr[1]), rises(v, eB[0], nv, 1.0, &mr[2]),
+                rises(v, eB[1], nv, 1.0, &mr[3]) };
+  /* largest drop between neighbouring speeds (a kink shows up here) */
+  double dropA = 0, dropB = 0, vdropA = NAN;
+  for (int i = 0; i + 1 < nv; i++) {
+    if (eA[i] - eA[i + 1] > dropA) { dropA = eA[i] - eA[i + 1]; vdropA = v[i + 1]; }
+    if (eB[1][i] - eB[1][i + 1] > dropB) dropB = eB[1][i] - eB[1][i + 1];
+  }
+  FILE *R = rc->report;
+  fprintf(R, "\n## Fig. 2 — coefficient of restitution e(v)\n\n");
+  fprintf(R, "**Paper:** model A (1459 points, a0 = 25/d0, RK4, 12 orientations) and model B (437 and 1189 modes); "
+             "\"when v_i is larger than 0.1c the COR of model A is almost identical to that of model B\", \"each line "
+             "decreases smoothly\", a \"significant difference between the two models at low impact velocity\", and "
+             "\"no plastic deformations for v_i <= 0.2c\".\n\n");
+  fprintf(R, "**Ours** (%s; model A %s dt %g, %d orientations n =", rc->quick ? "quick" : "full", schemeA, dtA, nth);
+  for (int i = 0; i < nth; i++) fprintf(R, " %d", nn[i]);
+  fprintf(R, "; model B presets give %d and %d modes by the first-principles count, docs/modal.md). "
+             "Files: `%s.csv` (per speed), `%s_tasks.csv` (per model-A impact).\n\n", nmodes[0], nmodes[1], f->stem, f->stem);
+  fprintf(R, "| v/c | e_A mean ± std | plastic/n | e_A elastic-only | e_B 437 | e_B 1189 | e_A - e_B1189 |\n|---|---|---|---|---|---|---|\n");
+  for (int i = 0; i < nv; i++)
+    fprintf(R, "| %g | %.5f ± %.5f | %d/%d | %.5f | %.5f | %.5f | %+.5f |\n", v[i], eA[i], stA[i].sd, stA[i].plastic, stA[i].n,
+            eAel[i], eB[0][i], eB[1][i], eA[i] - eB[1][i]);
+  fprintf(R, "\n- A vs B for v > 0.1c: max |e_A - e_B1189| = **%.4f** (at v = %gc; elastic-only A: %.4f). For v <= 0.1c: max = **%.4f** (at %gc).",
+          dhi, vdhi, dhi_el, dlo, vdlo);
+  fprintf(R, " **%s**: the paper has the models agreeing above 0.1c and differing at low v; we find them %s.\n",
+          dhi < dlo ? "Agrees" : "Disagrees",
+          dhi < dlo ? "closer above 0.1c than below" : "closer at low v than above 0.1c (the opposite ordering)");
+  fprintf(R, "- Convergence of B in N: max |e_B437 - e_B1189| = %.2g.\n", d437);
+  fprintf(R, "- Smooth decrease: rises between neighbouring speeds — A (all impacts) %d (largest %.2g), A elastic-only for v <= 0.2c %d "
+             "(largest %.2g), B437 %d, B1189 %d. Largest drop between neighbours: A %.4f (to v = %gc), B1189 %.4f.\n",
+          nr[0], mr[0], nr[1], mr[1], nr[2], nr[3], dropA, vdropA, dropB);
+  fprintf(R, "- Plastic impacts (flipped triangles left after the impact): **%d of %d** model-A impacts; %d of them at v <= 0.2c; "
+             "first at v = %gc. Paper: none for v <= 0.2c — %s.\n",
+          plastic_total, tasksA, plastic_le02, v_first_plastic,
+          plastic_le02 ? "**disagrees** (at T = 0, some orientations flip at or below 0.2c)" : "agrees");
+  if (failed) fprintf(R, "- %d impacts failed numerically (see the CSV).\n", failed);
+out:
+  if (r) {
+    di_outfile_abort(&fo);
+    di_outfile_abort(&ft);
+  } else if ((r = di_outfile_commit(&fo, err)) == DI_OK) {
+    r = di_outfile_commit(&ft, err);
+  }
+  di_sweep_bodies_free(&sA, bA);
+  for (int m = 0; m < 2; m++) {
+    di_sweep_bodies_free(&sB[m], bB[m]);
+    free(rB[m]);
+    free(vB[m]);
+    free(stB[m]);
+    free(eB[m]);
+  }
+  free(rA);
+  free(vA);
+  free(stA);
+  free(eA);
+  free(eAel);
+  return r;
+}

@@ -1,0 +1,67 @@
+/* The figure table and the helpers every figure uses (interface: reproduce.h). */
+#include "reproduce.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+/* Listed once: `--only`, --help, progress and the report follow this order. */
+const struct repro_figure repro_figures[] = {
+  { "fig2", "fig02", "e vs v/c: model A (1459 points, a0 = 25/d0) and model B (437, 1189 modes)", fig2_run },
+  { "fig3", "fig03", "F_tot vs h at v = 0.01c and 0.001c (model B, 1189 modes) with Hertz and quasi-static", fig3_run },
+  { "fig5", "fig05", "contact time vs v, model A at R = 20..80 d0, fit tau c/R = b sqrt(ln(4c/v))", fig5_run },
+  { NULL, NULL, NULL, NULL },
+};
+
+double repro_now(void)
+{
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+int repro_csv_open(struct repro_ctx *rc, const struct repro_figure *f, struct di_outfile *o, struct di_error *err)
+{
+  size_t len = strlen(rc->dir) + strlen(f->stem) + 8;
+  char *path = malloc(len);
+  if (!path) return DI_FAIL(err, DI_ENOMEM, "out of memory");
+  snprintf(path, len, "%s/%s.csv", rc->dir, f->stem);
+  int r = di_outfile_open(o, path, err);
+  free(path);
+  if (r) return r;
+  di_write_provenance(o->fp, rc->argc, rc->argv);
+  fprintf(o->fp, "# reproduce %s (%s): %s\n# mode %s\n", f->name, f->stem, f->title,
+          rc->quick ? "quick (coarse grids, fewer orientations, sym4)" : "full (the paper's parameters)");
+  return DI_OK;
+}
+
+void repro_progress(struct repro_ctx *rc, long done, long total)
+{
+  if (!rc->show) return;
+  double el = repro_now() - rc->t_fig0;
+  double eta = done > 0 ? el * (double)(total - done) / (double)done : NAN;
+  fprintf(stderr, "\rreproduce: figure %d/%d (%s): %ld/%ld tasks, %.0f s, ETA %s%.0f s   ", rc->fig_k, rc->fig_n,
+          rc->fig_name, done, total, el, isfinite(eta) ? "" : "? ", isfinite(eta) ? eta : 0.0);
+  if (done == total) fputc('\n', stderr);
+  fflush(stderr);
+}
+
+struct sweep_prog {
+  struct repro_ctx *rc;
+  long done, total;
+};
+
+static void on_task(void *ctx, int k, const struct di_sweep_row *row)
+{
+  struct sweep_prog *p = ctx;
+  p->done++;
+  repro_progress(p->rc, p->done, p->total);
+}
+
+int repro_sweep(struct repro_ctx *rc, const struct di_sweep_spec *s, struct di_body *const *bodies,
+                struct di_sweep_row *rows, long done0, long total, struct di_error *err)
+{
+  struct sweep_prog p = { rc, done0, total };
+  return di_sweep_run(s, bodies, rows, on_task, &p, NULL, err);
+}

@@ -1,0 +1,72 @@
+/* The figure framework of `diskimpact reproduce` (docs/reproduce.md).
+ *
+ * A figure is one const struct repro_figure, defined in its own file
+ * (app/figNN.c) and listed once in the table repro_figures[] (app/reproduce.c).
+ * Adding Fig. 4 is: write app/fig4.c with
+ *
+ *     int fig4_run(struct repro_ctx *rc, const struct repro_figure *f, struct di_error *err);
+ *
+ * declare it below, add one row { "fig4", "fig04", "title", fig4_run } to the
+ * table, and write plots/fig04.gp (gnuplot, reading the variables `in` and `out`).
+ *
+ * Contract of run():
+ *  - compute, honouring rc->quick (coarse grids, sym4) and rc->threads;
+ *  - write DIR/<stem>.csv through repro_csv_open/di_outfile_commit (the provenance
+ *    header — version, git hash, command, mode — is written by repro_csv_open; the
+ *    figure adds every parameter and seed as '#' lines, floats %.17g);
+ *  - append its report section (Markdown: "## ..." heading, the paper's statement,
+ *    our numbers, agreement in numbers) to rc->report;
+ *  - report progress with repro_progress(rc, done, total) (silent unless stderr is a tty);
+ *  - return DI_OK or a library status with err filled (the library never exits).
+ * The framework draws DIR/<stem>.png from plots/<stem>.gp after run() returns and
+ * records in the report whether the PNG was drawn. */
+#ifndef DI_APP_REPRODUCE_H
+#define DI_APP_REPRODUCE_H
+
+#include <stdio.h>
+
+#include "diskimpact/error.h"
+#include "diskimpact/io.h"
+#include "diskimpact/sweep.h"
+
+struct repro_ctx {
+  const char *dir;      /* output directory */
+  int quick;            /* 1: --quick (coarse grids, fewer orientations, sym4) */
+  int threads;          /* OpenMP threads for sweeps; 0 = default */
+  int argc;             /* full command line, for provenance */
+  char **argv;
+  FILE *report;         /* the report being written (Markdown); figures append sections */
+  int fig_k, fig_n;     /* this figure is number fig_k of fig_n (1-based), for progress */
+  const char *fig_name; /* e.g. "fig2" */
+  int show;             /* progress on stderr (stderr is a terminal and not --quiet) */
+  double t_fig0;        /* start of this figure (monotonic seconds) */
+};
+
+struct repro_figure;
+typedef int (*repro_run_fn)(struct repro_ctx *rc, const struct repro_figure *f, struct di_error *err);
+
+struct repro_figure {
+  const char *name;     /* --only name, e.g. "fig2" */
+  const char *stem;     /* file stem: DIR/<stem>.csv, DIR/<stem>.png, plots/<stem>.gp */
+  const char *title;    /* one line, for --help and the report */
+  repro_run_fn run;
+};
+
+/* The figures, in order, terminated by a NULL name. */
+extern const struct repro_figure repro_figures[];
+
+/* Open DIR/<stem>.csv (atomic) and write the provenance lines plus the mode. */
+int repro_csv_open(struct repro_ctx *rc, const struct repro_figure *f, struct di_outfile *o, struct di_error *err);
+/* Progress of the current figure: done of total tasks, ETA from the rate so far. */
+void repro_progress(struct repro_ctx *rc, long done, long total);
+/* di_sweep_run with progress reporting (offset done0 of total for multi-sweep figures). */
+int repro_sweep(struct repro_ctx *rc, const struct di_sweep_spec *s, struct di_body *const *bodies,
+                struct di_sweep_row *rows, long done0, long total, struct di_error *err);
+/* Monotonic seconds. */
+double repro_now(void);
+
+int fig2_run(struct repro_ctx *rc, const struct repro_figure *f, struct di_error *err);
+int fig3_run(struct repro_ctx *rc, const struct repro_figure *f, struct di_error *err);
+int fig5_run(struct repro_ctx *rc, const struct repro_figure *f, struct di_error *err);
+
+#endif
