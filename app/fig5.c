@@ -1,2 +1,194 @@
+/* Fig. 5: contact time of model A against v for disks of radius R = 20, 40, 60, 70, 80 d0
+ * (1459, 5815, 13057, 17761, 23233 points), a0 = 100/d0 (SPEC §2 default), theta = 2.5 deg,
+ * sym4, T = 0; fit tau c/R = b sqrt(ln(4c/v)) (gsl_fit_mul) per radius and pooled, against
+ * the paper's b = 3.21758, the leading-log law b = pi and the exact quasi-static contact
+ * time of eq. (2d-quasi) (theory library, di_qs2d_tau_quad). Contact time = span of wall
+ * force above 1% of its peak (SPEC §1); the quasi-static value is also evaluated with the
+ * same 1% rule, and R = 20 is rerun with 0.1%, to show how the definition moves b. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <gsl/gsl_fit.h>
+
+#include "diskimpact/hysteresis.h"
+#include "diskimpact/theory.h"
 #include "reproduce.h"
-int fig5_run(struct repro_ctx *rc, const struct repro_figure *f, struct di_error *err) { return DI_FAIL(err, DI_EINVAL, "todo"); }
+
+static const double r_full[] = { 20, 40, 60, 70, 80 };
+static const double r_quick[] = { 20, 40, 60 };
+static const double v_full[] = { 0.005, 0.01, 0.02, 0.05, 0.1, 0.15 };
+static const double v_quick[] = { 0.01, 0.05, 0.15 };
+#define QS_N 40001
+
+struct fit5 {
+  double b, err;
+  int n;
+};
+
+/* tau = b x, x = sqrt(ln(4/v)); err = sqrt(cov11) from the scatter (n - 1 degrees of freedom). */
+static struct fit5 fit_mul(const double *v, const double *tau, int n)
+{
+  struct fit5 f = { NAN, NAN, n };
+  double *x = malloc(sizeof(double) * (size_t)n);
+  if (!x || n < 1) { free(x); return f; }
+  for (int i = 0; i < n; i++) x[i] = sqrt(log(4.0 / v[i]));
+  double c1, cov11, sumsq;
+  gsl_fit_mul(x, 1, tau, 1, (size_t)n, &c1, &cov11, &sumsq);
+  f.b = c1;
+  f.err = n > 1 ? sqrt(cov11) : NAN;
+  free(x);
+  return f;
+}
+
+/* Quasi-static (A = 0) contact time with the simulation's rule: span where F > frac x peak. */
+static int qs_tau_thr(double v, double frac, double *tau, struct di_error *err)
+{
+  double *h = malloc(sizeof(double) * QS_N), *F = malloc(sizeof(double) * QS_N);
+  if (!h || !F) { free(h); free(F); return DI_FAIL(err, DI_ENOMEM, "out of memory"); }
+  int r = di_qs2d_curve(v, 1.0, QS_N, NULL, h, F, err);
+  double t_full = 0.0, h_star = 0.0;
+  if (!r) r = di_qs2d_tau_quad(v, &t_full, &h_star, err);
+  if (!r) {
+    double pk = 0;
+    for (int i = 0; i < QS_N; i++) pk = fmax(pk, F[i]);
+    double thr = frac * pk, dt = t_full / (QS_N - 1), t1 = NAN, t2 = NAN;
+    for (int i = 0; i + 1 < QS_N; i++) {
+      if (F[i] <= thr && F[i + 1] > thr && isnan(t1)) t1 = dt * (i + (thr - F[i]) / (F[i + 1] - F[i]));
+      if (F[i] > thr && F[i + 1] <= thr) t2 = dt * (i + (F[i] - thr) / (F[i] - F[i + 1]));
+    }
+    *tau = t2 - t1;
+  }
+  free(h);
+  free(F);
+  return r;
+}
+
+int fig5_run(struct repro_ctx *rc, const struct repro_figure *f, struct di_error *err)
+{
+  const double *radii = rc->quick ? r_quick : r_full, *v = rc->quick ? v_quick : v_full;
+  const int nr = rc->quick ? 3 : 5, nv = rc->quick ? 3 : 6;
+  const double a0 = 100.0, theta = M_PI / 72.0, thr_alt = 1e-3;
+  const struct di_scheme *sc = di_scheme_find("sym4");
+  const double dt = sc->dt_default_lattice;
+  /* task budget for the ETA: cost ~ R^3 (points x steps); count tasks weighted equally */
+  long total = (long)(nr + 1) * nv, done = 0;
+  int r = 0;
+  struct di_outfile fo = { 0 };
+  double *tau = calloc((size_t)(nr + 1) * nv, sizeof *tau), *ee = calloc((size_t)(nr + 1) * nv, sizeof *ee);
+  double *eerr = calloc((size_t)(nr + 1) * nv, sizeof *eerr);
+  int *flips = calloc((size_t)(nr + 1) * nv, sizeof *flips), *npts = calloc((size_t)nr + 1, sizeof *npts);
+  double *tq = calloc((size_t)nv, sizeof *tq), *tq1 = calloc((size_t)nv, sizeof *tq1), *tq01 = calloc((size_t)nv, sizeof *tq01);
+  if (!tau || !ee || !eerr || !flips || !npts || !tq || !tq1 || !tq01) { r = DI_FAIL(err, DI_ENOMEM, "out of memory"); goto out; }
+  for (int i = 0; i < nv; i++) {
+    double hs;
+    if ((r = di_qs2d_tau_quad(v[i], &tq[i], &hs, err))) goto out;
+    if ((r = qs_tau_thr(v[i], 0.01, &tq1[i], err))) goto out;
+    if ((r = qs_tau_thr(v[i], thr_alt, &tq01[i], err))) goto out;
+  }
+  /* sweeps: one per radius (row block j < nr), then R = 20 with the 0.1% threshold (block nr) */
+  for (int j = 0; j <= nr; j++) {
+    struct di_sweep_spec s;
+    memset(&s, 0, sizeof s);
+    s.body.model = &di_model_lattice;
+    s.body.lattice = (struct di_lattice_params){ .radius = j < nr ? radii[j] : 20.0, .a0 = a0, .wall = DI_WALL_ALL, .disorder_seed = 1 };
+    di_impact_opts_default(&s.impact);
+    s.impact.scheme = sc;
+    s.impact.dt = dt;
+    s.impact.seed = 1;
+    if (j == nr) s.impact.contact_frac = thr_alt;
+    s.theta = &theta;
+    s.ntheta = 1;
+    s.samples = 1;
+    s.threads = rc->threads;
+    s.nv = nv;
+    struct di_body **b = NULL;
+    struct di_sweep_row *rows = calloc((size_t)nv, sizeof *rows);
+    double *vi = malloc(sizeof(double) * (size_t)nv);
+    if (!rows || !vi) { free(rows); free(vi); r = DI_FAIL(err, DI_ENOMEM, "out of memory"); goto out; }
+    if ((r = di_sweep_bodies(&s, &b, err))) { free(rows); free(vi); goto out; }
+    for (int i = 0; i < nv; i++) vi[i] = v[i] * b[0]->c;
+    s.v = vi;
+    r = repro_sweep(rc, &s, b, rows, done, total, err);
+    done += nv;
+    npts[j] = di_body_size(b[0]);
+    const double tu = b[0]->radius / b[0]->c;
+    for (int i = 0; !r && i < nv; i++) {
+      if (rows[i].status) {
+        r = DI_FAIL(err, rows[i].status, "R = %g d0, v = %g: %s", s.body.lattice.radius, v[i], rows[i].msg);
+        break;
+      }
+      tau[j * nv + i] = rows[i].res.contact_time / tu;
+      ee[j * nv + i] = rows[i].res.e;
+      eerr[j * nv + i] = rows[i].res.energy_error;
+      flips[j * nv + i] = rows[i].res.defects;
+    }
+    di_sweep_bodies_free(&s, b);
+    free(rows);
+    free(vi);
+    if (r) goto out;
+  }
+
+  struct fit5 fr[8], fall, fq = fit_mul(v, tq, nv), fq1 = fit_mul(v, tq1, nv), fq01 = fit_mul(v, tq01, nv);
+  for (int j = 0; j <= nr; j++) fr[j] = fit_mul(v, tau + j * nv, nv);
+  {
+    double *va = malloc(sizeof(double) * (size_t)(nr * nv));
+    if (!va) { r = DI_FAIL(err, DI_ENOMEM, "out of memory"); goto out; }
+    for (int k = 0; k < nr * nv; k++) va[k] = v[k % nv];
+    fall = fit_mul(va, tau, nr * nv);
+    free(va);
+  }
+  if ((r = repro_csv_open(rc, f, &fo, err))) goto out;
+  FILE *fp = fo.fp;
+  fprintf(fp, "# model A: lattice, radii");
+  for (int j = 0; j < nr; j++) fprintf(fp, " %g", radii[j]);
+  fprintf(fp, " d0, a0 %.17g /d0, wall all, theta %.17g deg, integrator sym4, dt %.17g sqrt(m/kappa), T 0, seed 1\n", a0,
+          theta * 180 / M_PI, dt);
+  fprintf(fp, "# contact time = span of wall force above threshold x peak (threshold column); R = 20 rerun with %g; "
+              "tau_qs_exact = eq. (2d-quasi), A = 0, from h = 0 to h = 0 (di_qs2d_tau_quad); tau_qs_thr = same with the threshold rule\n", thr_alt);
+  fprintf(fp, "# units: v in c, tau in R/c; tau_law = pi sqrt(ln(4c/v)), tau_paper = 3.21758 sqrt(ln(4c/v))\n");
+  fprintf(fp, "R,n_points,v,threshold,tau,e,energy_error,flips_after,tau_qs_exact,tau_qs_thr,tau_law,tau_paper\n");
+  for (int j = 0; j <= nr; j++)
+    for (int i = 0; i < nv; i++)
+      fprintf(fp, "%.17g,%d,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%.17g,%.17g,%.17g,%.17g\n", j < nr ? radii[j] : 20.0, npts[j], v[i],
+              j < nr ? 0.01 : thr_alt, tau[j * nv + i], ee[j * nv + i], eerr[j * nv + i], flips[j * nv + i], tq[i],
+              j < nr ? tq1[i] : tq01[i], di_contact_time_law(v[i]), di_contact_time_fit(v[i]));
+  for (int j = 0; j < nr; j++) fprintf(fp, "# fit R %g: b %.17g err %.17g n %d\n", radii[j], fr[j].b, fr[j].err, fr[j].n);
+  fprintf(fp, "# fit pooled: b %.17g err %.17g n %d\n# fit quasi-static exact: b %.17g err %.17g; with 1%% rule: b %.17g err %.17g\n",
+          fall.b, fall.err, fall.n, fq.b, fq.err, fq1.b, fq1.err);
+
+  int nflips = 0;
+  for (int k = 0; k < (nr + 1) * nv; k++) nflips += flips[k] > 0;
+  FILE *R = rc->report;
+  fprintf(R, "\n## Fig. 5 — contact time against impact speed (model A, several radii)\n\n");
+  fprintf(R, "**Paper:** the quasi-static contact time tau = (pi R/c) sqrt(ln(4c/v_i)) is confirmed by model A for R = 40, 60, 70, "
+             "80 d0; the fit gives tau c/R = 3.21758 sqrt(ln(4c/v_i)) ~ pi sqrt(ln(4c/v_i)).\n\n");
+  fprintf(R, "**Ours** (%s): a0 = %g/d0, theta = 2.5°, sym4 dt %g, v/c =", rc->quick ? "quick" : "full", a0, dt);
+  for (int i = 0; i < nv; i++) fprintf(R, " %g", v[i]);
+  fprintf(R, ". Contact time = span of wall force above 1%% of its peak (SPEC §1). Fit tau c/R = b sqrt(ln(4c/v)) by gsl_fit_mul, "
+             "error = sqrt(cov11) from the scatter.\n\n| R (d0) | points | b ± err | (b - 3.21758)/err | b / pi |\n|---|---|---|---|---|\n");
+  for (int j = 0; j < nr; j++)
+    fprintf(R, "| %g | %d | %.4f ± %.4f | %+.1f | %.4f |\n", radii[j], npts[j], fr[j].b, fr[j].err, (fr[j].b - 3.21758) / fr[j].err,
+            fr[j].b / M_PI);
+  fprintf(R, "| pooled | | **%.4f ± %.4f** | %+.1f | %.4f |\n", fall.b, fall.err, (fall.b - 3.21758) / fall.err, fall.b / M_PI);
+  fprintf(R, "| quasi-static exact (h = 0 to 0) | | %.4f ± %.4f | | %.4f |\n", fq.b, fq.err, fq.b / M_PI);
+  fprintf(R, "| quasi-static, 1%% rule | | %.4f ± %.4f | | %.4f |\n", fq1.b, fq1.err, fq1.b / M_PI);
+  fprintf(R, "| R = 20, 0.1%% rule | %d | %.4f ± %.4f | | %.4f |\n", npts[nr], fr[nr].b, fr[nr].err, fr[nr].b / M_PI);
+  fprintf(R, "| quasi-static, 0.1%% rule | | %.4f ± %.4f | | %.4f |\n\n", fq01.b, fq01.err, fq01.b / M_PI);
+  double spread = 0;
+  for (int j = 0; j < nr; j++) spread = fmax(spread, fabs(fr[j].b - fall.b));
+  fprintf(R, "- Pooled b = %.4f vs the paper's 3.21758: difference %+.4f (%.1f%%); vs pi: %+.1f%%; vs the exact quasi-static "
+             "%.4f: %+.1f%%. Largest deviation of one radius from the pooled b: %.4f. %s\n",
+          fall.b, fall.b - 3.21758, 100 * (fall.b / 3.21758 - 1), 100 * (fall.b / M_PI - 1), fq.b, 100 * (fall.b / fq.b - 1), spread,
+          fabs(fall.b / 3.21758 - 1) < 0.05 ? "**Agrees** with the paper within 5%." : "**Disagrees** with the paper by more than 5%.");
+  fprintf(R, "- Definition matters: the 1%% rule cuts the force tails, so b depends on the threshold — R = 20 gives b = %.4f (1%%) and "
+             "%.4f (0.1%%), the quasi-static curve %.4f (1%%), %.4f (0.1%%) and %.4f (full contact). The law sqrt(ln(4c/v)) itself "
+             "is only the leading log: the residual scatter (err above) measures how well the form fits.\n",
+          fr[0].b, fr[nr].b, fq1.b, fq01.b, fq.b);
+  fprintf(R, "- Plastic flips in these impacts: %d of %d.\n", nflips, (nr + 1) * nv);
+out:
+  if (r) di_outfile_abort(&fo);
+  else r = di_outfile_commit(&fo, err);
+  free(tau); free(ee); free(eerr); free(flips); free(npts); free(tq); free(tq1); free(tq01);
+  return r;
+}
