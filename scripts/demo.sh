@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
-# The main job: model A's e(v) curve (the paper's 1459-point disk, a0 = 25/d0,
-# 12 orientations, Fig. 2 parameters) with the symplectic integrator, printed
-# as a table and written to out/demo/fig2_lattice.csv (+ .summary.csv).
+# The main job: `diskimpact reproduce --quick` — Figs. 2, 3 and 5 of the paper on coarse
+# grids (sym4, fewer orientations/radii; under 3 minutes on 2 cores), written to out/demo/:
+# fig02.csv, fig03.csv, fig05.csv, their PNGs (gnuplot) and report.md (paper vs ours).
+# The full run is `diskimpact reproduce --out DIR` (docs/reproduce.md).
 set -euo pipefail
 BUILD=${1:-build}
 mkdir -p out/demo
-"$BUILD/diskimpact" sweep --model lattice --v 0.01:0.3:20 --orientations 12 --a0 25 --integrator sym4 \
-  --out out/demo/fig2_lattice.csv
-echo "wrote out/demo/fig2_lattice.csv and out/demo/fig2_lattice.summary.csv"
+"$BUILD/diskimpact" reproduce --quick --out out/demo
+echo "wrote out/demo/report.md, out/demo/fig0{2,3,5}.csv and .png"
