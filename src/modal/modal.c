@@ -38,6 +38,8 @@
 
 #include "diskimpact/rng.h"
 
+#define DI_MODAL_NROT 8
+
 struct di_modal {
   struct di_body body;          /* head: n = N + 1, mass 1, radius 1, c 1, a0, wall_v = V1 */
   struct di_modal_params par;
@@ -55,6 +57,13 @@ struct di_modal {
   double *w;                    /* trapezoid weights (h, h/2 at the ends) */
   double *T;                    /* nq x M row-major: cos(m phi_i) */
   double *Ts;                   /* nq x M row-major: sin(m phi_i) (NULL when Nc == N) */
+  /* flow0 rotation tables for the few sub-step lengths a splitting scheme
+   * uses (Forest-Ruth: 2): cos and sin of omega_j h, filled on first use and
+   * then read-only (mod_flow0). The values are those sin/cos would give, so
+   * results are bitwise the same with or without the cache. */
+  int nrot;                     /* published entries (atomic acquire/release) */
+  double rot_h[DI_MODAL_NROT];
+  double *rot_cs[DI_MODAL_NROT];/* 2 N: cos, then sin */
 };
 
 static const struct di_modal *MOD(const struct di_body *b) { return (const struct di_modal *)b; }
@@ -66,6 +75,7 @@ int di_modal_nquad(const struct di_modal *m) { return m->nq; }
 void di_modal_free(struct di_modal *m)
 {
   if (!m) return;
+  for (int i = 0; i < m->nrot; i++) free(m->rot_cs[i]);
   di_modes_free(m->tab);
   free(m->omega);
   free(m->mp);
@@ -336,12 +346,52 @@ static void mod_force(const struct di_body *b, const double *q, double *f, doubl
 }
 
 /* Exact flow of H0: free flight of the COM, each mode rotated in its phase plane. */
+/* The cached cos/sin table for step h, or NULL (cache full or out of memory). */
+static const double *rotation_table(const struct di_modal *mc, double h)
+{
+  struct di_modal *m = (struct di_modal *)mc;   /* the cache is the body's only mutable part */
+  int n = __atomic_load_n(&m->nrot, __ATOMIC_ACQUIRE);
+  for (int i = 0; i < n; i++)
+    if (m->rot_h[i] == h) return m->rot_cs[i];
+  const double *out = NULL;
+#pragma omp critical(di_modal_rotation)
+  {
+    n = m->nrot;
+    for (int i = 0; i < n && !out; i++)
+      if (m->rot_h[i] == h) out = m->rot_cs[i];
+    if (!out && n < DI_MODAL_NROT) {
+      double *cs = malloc(sizeof(double) * 2 * (size_t)m->N);
+      if (cs) {
+        for (int j = 0; j < m->N; j++) {
+          cs[j] = cos(m->omega[j] * h);
+          cs[m->N + j] = sin(m->omega[j] * h);
+        }
+        m->rot_h[n] = h;
+        m->rot_cs[n] = cs;
+        __atomic_store_n(&m->nrot, n + 1, __ATOMIC_RELEASE);
+        out = cs;
+      }
+    }
+  }
+  return out;
+}
+
 static void mod_flow0(const struct di_body *b, double h, double *restrict q, double *restrict p)
 {
   const struct di_modal *m = MOD(b);
   q[0] += h * p[0];   /* M = 1 */
   const double *restrict w = m->omega;
   double *restrict Q = q + 1, *restrict P = p + 1;
+  const double *cs = rotation_table(m, h);
+  if (cs) {
+    const double *restrict cj = cs, *restrict sj = cs + m->N;
+    for (int j = 0; j < m->N; j++) {
+      double Qj = Q[j], Pj = P[j];
+      Q[j] = cj[j] * Qj + sj[j] * Pj / w[j];
+      P[j] = cj[j] * Pj - sj[j] * w[j] * Qj;
+    }
+    return;
+  }
   for (int j = 0; j < m->N; j++) {
     double s = sin(w[j] * h), c = cos(w[j] * h);
     double Qj = Q[j], Pj = P[j];
