@@ -7,6 +7,7 @@
 
 #include "cli.h"
 #include "commands.h"
+#include "diskimpact/clock.h"
 #include "diskimpact/io.h"
 #include "diskimpact/spectrum.h"
 
@@ -33,14 +34,13 @@ int cmd_spectrum(int argc, char **argv)
   struct di_spectrum_row *rows = malloc(sizeof *rows * (size_t)cnt);
   if (!rows) { fprintf(stderr, "diskimpact spectrum: out of memory\n"); return 4; }
   struct di_error err = { 0 };
-  struct timespec t0, t1;
-  clock_gettime(CLOCK_MONOTONIC, &t0);
+  double t0 = di_clock_seconds();
   if ((rc = di_spectrum_compare(R, (int)cnt, method, rows, &err))) { free(rows); return cli_report("spectrum", &err); }
-  clock_gettime(CLOCK_MONOTONIC, &t1);
+  double t1 = di_clock_seconds();
   di_write_provenance(stdout, argc, argv);
   printf("# lattice: R = %.17g d0, %d points, free rim, springs (1/2)(|r_i - r_j| - d0)^2; %s LAPACK, %.3f s\n", R,
          di_lattice_count(R), method == DI_HESSIAN_BAND ? "band (dsbevx)" : "dense (dsyevr)",
-         (t1.tv_sec - t0.tv_sec) + 1e-9 * (t1.tv_nsec - t0.tv_nsec));
+         t1 - t0);
   printf("# continuum: sigma = 1/3, omega = k_l R c_l / R with c = d0 sqrt(kappa/m) = 1; n >= 1 listed once per parity\n");
   printf("# frequencies in sqrt(kappa/m); rel = omega_lattice / omega_continuum - 1; 3 rigid-body zeros dropped\n");
   printf("i,omega_lattice,omega_continuum,n,l,parity,rel\n");

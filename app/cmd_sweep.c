@@ -3,7 +3,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 #include <signal.h>
 #include <unistd.h>
 
@@ -11,6 +10,7 @@
 
 #include "cli.h"
 #include "commands.h"
+#include "diskimpact/clock.h"
 #include "diskimpact/io.h"
 #include "diskimpact/sweep.h"
 #include "sweep_mpi.h"
@@ -57,20 +57,13 @@ static int stop_requested(void *ctx)
   return g_stop != 0 || p->journal_rc != 0;
 }
 
-static double now_s(void)
-{
-  struct timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
-
 static void on_task(void *ctx, int k, const struct di_sweep_row *row)
 {
   struct progress *p = ctx;
   p->done++;
   if (p->journal && !p->journal_rc) p->journal_rc = di_journal_append(p->journal, k, row, &p->journal_err);
   if (!p->show) return;
-  double el = now_s() - p->t0, rate = p->done / (el > 0 ? el : 1e-9);
+  double el = di_clock_seconds() - p->t0, rate = p->done / (el > 0 ? el : 1e-9);
   fprintf(stderr, "\rsweep: %d/%d tasks, %.2f tasks/s, ETA %.0f s   ", p->done + p->resumed, p->total, rate,
           (p->total - p->done - p->resumed) / rate);
   if (p->done + p->resumed == p->total) fputc('\n', stderr);
@@ -249,7 +242,7 @@ int cmd_sweep(int argc, char **argv)
   struct di_sweep_row *rows = NULL;
   struct di_outfile fo = { 0 }, fs = { 0 }, fh = { 0 };
   char *sumpath = NULL;
-  struct progress pg = { .t0 = now_s(), .show = isatty(2) && !cli_has(&c, "quiet") };
+  struct progress pg = { .t0 = di_clock_seconds(), .show = isatty(2) && !cli_has(&c, "quiet") };
   struct sweep_mpi mpi = { 0 };
   if ((rc = sweep_mpi_init(&mpi, &err))) goto fail;
   if ((rc = di_sweep_bodies(&s, &bodies, &err))) goto fail;
@@ -278,7 +271,7 @@ int cmd_sweep(int argc, char **argv)
     rc = pg.journal_rc;
     goto fail;
   }
-  double elapsed = now_s() - pg.t0;
+  double elapsed = di_clock_seconds() - pg.t0;
   if (mpi.rank != 0) goto out;   /* rank 0 writes everything */
 
   int ndone = 0;

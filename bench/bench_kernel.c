@@ -4,17 +4,10 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
-#include <time.h>
 
+#include "diskimpact/clock.h"
 #include "diskimpact/lattice.h"
 #include "diskimpact/rng.h"
-
-static double now_s(void)
-{
-  struct timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
 
 static int cmp(const void *a, const void *b)
 {
@@ -36,7 +29,7 @@ static double floor_arith(void)
 {
   for (int i = 0; i < FL + 8; i++) { fa[i] = 0.01 * i; fb[i] = 0.013 * i + 1; fc[i] = 0.5; fd[i] = 0.9; }
   int reps = 20000;
-  double t0 = now_s();
+  double t0 = di_clock_seconds();
   for (int r = 0; r < reps; r++) {
     for (int i = 0; i < FL; i++) {
       double dx = fb[i] - fa[i], dy = fd[i] - fc[i];
@@ -47,13 +40,13 @@ static double floor_arith(void)
     }
     fa[r % FL] += 1e-300 * fe[(r * 7) % FL];
   }
-  return (now_s() - t0) / reps / FL;
+  return (di_clock_seconds() - t0) / reps / FL;
 }
 
 static double floor_mem(void)
 {
   int reps = 20000;
-  double t0 = now_s();
+  double t0 = di_clock_seconds();
   for (int r = 0; r < reps; r++) {
     for (int i = 0; i < FL; i++) {    /* compute pass: 5 loads, 2 stores (+2 RMW on a-ends) */
       double t = fa[i] + fb[i + 1] + fc[i] + fd[i + 1] + fg[i];
@@ -66,7 +59,7 @@ static double floor_mem(void)
     }
     fa[r % FL] += 1e-300 * fg[(r * 7) % FL];
   }
-  return (now_s() - t0) / reps / FL;
+  return (di_clock_seconds() - t0) / reps / FL;
 }
 
 int main(int argc, char **argv)
@@ -103,12 +96,12 @@ int main(int argc, char **argv)
     double *t = malloc(sizeof(double) * reps);
     double sink = 0;
     for (int r = 0; r < reps; r++) {
-      double t0 = now_s();
+      double t0 = di_clock_seconds();
       for (int e = 0; e < evals; e++) {
         b->model->force(b, s.q, s.f, s.work);
         sink += s.f[e % N];
       }
-      t[r] = (now_s() - t0) / evals;
+      t[r] = (di_clock_seconds() - t0) / evals;
     }
     qsort(t, reps, sizeof(double), cmp);
     printf("%g,%d,%d,%d,%.4f,%.4f,%.1f\n", radii[ir], N, L->nbonds, evals, 1e9 * t[reps / 2] / L->nbonds,

@@ -10,19 +10,13 @@
 
 #include <cblas.h>
 
+#include "diskimpact/clock.h"
 #include "diskimpact/error.h"
 #include "diskimpact/impact.h"
 #include "diskimpact/integrate.h"
 #include "diskimpact/modal.h"
 
 void openblas_set_num_threads(int) __attribute__((weak));
-
-static double now(void)
-{
-  struct timespec t;
-  clock_gettime(CLOCK_MONOTONIC, &t);
-  return t.tv_sec + 1e-9 * t.tv_nsec;
-}
 
 static int cmpd(const void *a, const void *b)
 {
@@ -51,9 +45,9 @@ int main(int argc, char **argv)
   for (int p = 0; p < 2; p++) {
     struct di_mode_table *tab;
     for (int r = 0; r < reps; r++) {
-      double t0 = now();
+      double t0 = di_clock_seconds();
       if (di_modes_build(presets[p][0], presets[p][1], 1.0 / 3.0, 0, 0.0, &tab, &err)) { printf("%s\n", err.msg); return 1; }
-      t[r] = now() - t0;
+      t[r] = di_clock_seconds() - t0;
       if (r + 1 < reps) di_modes_free(tab);
     }
     printf("mode table (nmax %d, kmax %d): %d modes, build median %.4f s\n", presets[p][0], presets[p][1], tab->count,

@@ -1,11 +1,11 @@
 /* Compression under a uniform field (diskimpact/compress.h, paper Fig. 4). */
+#include "diskimpact/clock.h"
 #include "diskimpact/compress.h"
 
 #include <math.h>
 #include <omp.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
 #include <gsl/gsl_fit.h>
 
@@ -26,13 +26,6 @@ void di_compress_result_free(struct di_compress_result *r)
   free(r->ymean);
   free(r->energy_error);
   memset(r, 0, sizeof *r);
-}
-
-static double now_s(void)
-{
-  struct timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }
 
 int di_osc_analyse(const double *t, const double *y, int n, struct di_osc *o, struct di_error *err)
@@ -148,7 +141,7 @@ int di_compress_run(struct di_body *b, const struct di_compress_opts *o, struct 
   if (!(o->touch > 0.0)) return DI_FAIL(err, DI_EINVAL, "--touch must be positive, got %g", o->touch);
   if (o->samples < 1) return DI_FAIL(err, DI_EINVAL, "--samples must be >= 1");
   if (!(o->temperature >= 0.0)) return DI_FAIL(err, DI_EINVAL, "--temperature must be >= 0");
-  double t0 = now_s();
+  double t0 = di_clock_seconds();
   int stride = (int)fmax(1.0, floor(o->t_sample / o->dt + 0.5));
   int nt = (int)floor(o->tmax / (stride * o->dt)) + 1;
   r->nt = nt;
@@ -186,6 +179,6 @@ int di_compress_run(struct di_body *b, const struct di_compress_opts *o, struct 
   r->period_rigid = 2.0 * M_PI / sqrt(b->a0 * o->g);
   struct di_error e2 = { 0 };
   if (di_osc_analyse(r->t, r->ymean, nt, &r->mean, &e2)) r->mean.ncross = -1;   /* too short: reported as such */
-  r->elapsed_s = now_s() - t0;
+  r->elapsed_s = di_clock_seconds() - t0;
   return DI_OK;
 }

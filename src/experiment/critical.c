@@ -1,10 +1,10 @@
 /* Critical velocity by bracketing + bisection (diskimpact/critical.h). */
+#include "diskimpact/clock.h"
 #include "diskimpact/critical.h"
 
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
 #include <gsl/gsl_fit.h>
 #include <gsl/gsl_statistics_double.h>
@@ -16,13 +16,6 @@ void di_critical_spec_default(struct di_critical_spec *s)
   s->frac = 0.5;
   s->min_flips = 1;
   s->k = 3.0;
-}
-
-static double now_s(void)
-{
-  struct timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }
 
 /* Run the ensemble (or, with T = 0 and one sample, the deterministic orientation set) at v. */
@@ -95,7 +88,7 @@ int di_critical_find(const struct di_critical_spec *cs, struct di_body *const *b
                      struct di_critical_result *r, struct di_error *err)
 {
   memset(r, 0, sizeof *r);
-  double t0 = now_s();
+  double t0 = di_clock_seconds();
   if (!(cs->v_lo > 0.0 && cs->v_hi > cs->v_lo && cs->tol > 0.0))
     return DI_FAIL(err, DI_EINVAL, "critical velocity: need 0 < v_lo < v_hi and tol > 0");
   if (!(cs->frac > 0.0 && cs->frac <= 1.0)) return DI_FAIL(err, DI_EINVAL, "--fraction must be in (0, 1], got %g", cs->frac);
@@ -113,7 +106,7 @@ int di_critical_find(const struct di_critical_spec *cs, struct di_body *const *b
     EVAL(lo);
     if (!ev[r->nevals - 1].above) break;
     hi = lo;
-    if (lo <= vmin) { r->v_lo = NAN; r->v_hi = hi; r->v_cr = NAN; r->elapsed_s = now_s() - t0; return DI_OK; }
+    if (lo <= vmin) { r->v_lo = NAN; r->v_hi = hi; r->v_cr = NAN; r->elapsed_s = di_clock_seconds() - t0; return DI_OK; }
     lo = fmax(vmin, lo * 2.0 / 3.0);
   }
   /* upper end: true; step up (x 3/2) if not */
@@ -122,7 +115,7 @@ int di_critical_find(const struct di_critical_spec *cs, struct di_body *const *b
       EVAL(hi);
       if (ev[r->nevals - 1].above) break;
       lo = hi;
-      if (hi >= vmax) { r->v_lo = lo; r->v_hi = NAN; r->v_cr = NAN; r->elapsed_s = now_s() - t0; return DI_OK; }
+      if (hi >= vmax) { r->v_lo = lo; r->v_hi = NAN; r->v_cr = NAN; r->elapsed_s = di_clock_seconds() - t0; return DI_OK; }
       hi = fmin(vmax, hi * 1.5);
     }
   }
@@ -137,7 +130,7 @@ int di_critical_find(const struct di_critical_spec *cs, struct di_body *const *b
   r->v_lo = lo;
   r->v_hi = hi;
   r->v_cr = 0.5 * (lo + hi);
-  r->elapsed_s = now_s() - t0;
+  r->elapsed_s = di_clock_seconds() - t0;
   return DI_OK;
 }
 

@@ -1,10 +1,10 @@
 /* One normal impact (protocol in diskimpact/impact.h). */
+#include "diskimpact/clock.h"
 #include "diskimpact/impact.h"
 
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
 #include "diskimpact/rng.h"
 
@@ -17,13 +17,6 @@ void di_impact_opts_default(struct di_impact_opts *o)
   o->energy_tol = 1e-2;
   o->energy_every = 64;
   o->observe_stride = 1;
-}
-
-static double now_s(void)
-{
-  struct timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }
 
 /* Growable (t, F) history for the contact time. */
@@ -79,7 +72,7 @@ int di_impact_run(const struct di_body *b, const struct di_impact_opts *o,
   if (!(o->temperature >= 0.0) || !isfinite(o->temperature))
     return DI_FAIL(err, DI_EINVAL, "temperature must be >= 0, got %g", o->temperature);
 
-  double t0 = now_s();
+  double t0 = di_clock_seconds();
   struct di_state s;
   struct di_stepper st = { 0 };
   struct hist h = { 0 };
@@ -185,7 +178,7 @@ int di_impact_run(const struct di_body *b, const struct di_impact_opts *o,
   res->defects = m->defects ? m->defects(b, s.q) : -1;
   res->defects_max = dmax;
   if (o->finish) o->finish(o->finish_ctx, b, &s);
-  res->elapsed_s = now_s() - t0;
+  res->elapsed_s = di_clock_seconds() - t0;
 out:
   free(h.t);
   free(h.f);
