@@ -10,6 +10,7 @@
 
 #include <gsl/gsl_statistics_double.h>
 
+#include "diskimpact/extrapolate.h"
 #include "reproduce.h"
 
 static const double v_full[] = { 0.005, 0.01, 0.02, 0.03, 0.05, 0.07, 0.08, 0.1, 0.12, 0.14,
@@ -91,6 +92,70 @@ static int rises(const double *v, const double *e, int n, double vmax, double *m
     if (d > *maxrise) *maxrise = d;
   }
   return k;
+}
+
+
+/* e of one impact (sym4, default dt) of the body bp at speed v (c): for the continuum checks. */
+static int one_e(struct repro_ctx *rc, const struct di_body_params *bp, double v, double *e, int *size, struct di_error *err)
+{
+  struct di_body *b;
+  int r = di_body_create(bp, &b, err);
+  if (r) return r;
+  struct di_impact_opts o;
+  di_impact_opts_default(&o);
+  o.scheme = di_scheme_find("sym4");
+  o.dt = bp->model == &di_model_lattice ? o.scheme->dt_default_lattice : o.scheme->dt_default_modal;
+  o.v = v * b->c;
+  struct di_impact_result res;
+  r = di_impact_run(b, &o, &res, err);
+  *e = res.e;
+  *size = di_body_size(b);
+  di_body_free(b);
+  return r;
+}
+
+/* Where does the A-B difference at v = 0.1c come from? Model B extrapolated in 1/sqrt(N)
+ * (K = nmax = kmax = 30..60, a0 = 500/R) and, in full mode, model A at fixed a0 R = 500 for
+ * R = 20, 40, 60 d0 (theta = 2.5 deg) extrapolated in 1/R (di_linfit, gsl_fit_linear). */
+static int continuum_check(struct repro_ctx *rc, FILE *R, struct di_error *err)
+{
+  const double v = 0.1;
+  double xb[4], yb[4];
+  const int K[4] = { 30, 40, 50, 60 };
+  int sz, r;
+  for (int i = 0; i < 4; i++) {
+    struct di_body_params bp;
+    memset(&bp, 0, sizeof bp);
+    bp.model = &di_model_modal;
+    bp.modal = (struct di_modal_params){ .nmax = K[i], .kmax = K[i], .sigma = 1.0 / 3.0, .a0 = 500.0 };
+    if ((r = one_e(rc, &bp, v, &yb[i], &sz, err))) return r;
+    xb[i] = 1.0 / sqrt((double)sz);
+  }
+  struct di_linfit fb, fa;
+  if ((r = di_linfit(xb, yb, NULL, 4, &fb, err))) return r;
+  fprintf(R, "- Continuum check at v = 0.1c, a0 R = 500: model B (sym4) e = %.5f, %.5f, %.5f, %.5f for K = 30..60 (N = %.0f..%.0f), "
+             "extrapolated linearly in 1/sqrt(N): e_B(N -> inf) = **%.4f ± %.1e**.", yb[0], yb[1], yb[2], yb[3],
+          1 / (xb[0] * xb[0]), 1 / (xb[3] * xb[3]), fb.c0, fb.c0_err);
+  if (rc->quick) {
+    fprintf(R, " (Model A at larger R with the same a0 R: full mode only.)\n");
+    return DI_OK;
+  }
+  const double Rs[3] = { 20, 40, 60 };
+  double xa[3], ya[3];
+  for (int i = 0; i < 3; i++) {
+    struct di_body_params bp;
+    memset(&bp, 0, sizeof bp);
+    bp.model = &di_model_lattice;
+    bp.lattice = (struct di_lattice_params){ .radius = Rs[i], .theta = M_PI / 72.0, .a0 = 500.0 / Rs[i], .wall = DI_WALL_ALL, .disorder_seed = 1 };
+    if ((r = one_e(rc, &bp, v, &ya[i], &sz, err))) return r;
+    xa[i] = 1.0 / Rs[i];
+  }
+  if ((r = di_linfit(xa, ya, NULL, 3, &fa, err))) return r;
+  fprintf(R, " Model A (sym4, theta = 2.5°, a0 = 500/R): e = %.5f, %.5f, %.5f for R = 20, 40, 60 d0, extrapolated linearly in d0/R: "
+             "e_A(R -> inf) = **%.4f ± %.1e**. The lattice discreteness accounts for %.4f of the R = 20 difference e_A - e_B1189 at 0.1c; "
+             "the continuum limits still differ by %.4f ± %.4f.\n",
+          ya[0], ya[1], ya[2], fa.c0, fa.c0_err, ya[0] - fa.c0, fa.c0 - fb.c0, hypot(fa.c0_err, fb.c0_err));
+  return DI_OK;
 }
 
 int fig2_run(struct repro_ctx *rc, const struct repro_figure *f, struct di_error *err)
@@ -230,6 +295,7 @@ int fig2_run(struct repro_ctx *rc, const struct repro_figure *f, struct di_error
           plastic_total, tasksA, plastic_le02, v_first_plastic,
           plastic_le02 ? "**disagrees** (at T = 0, some orientations flip at or below 0.2c)" : "agrees");
   if (failed) fprintf(R, "- %d impacts failed numerically (see the CSV).\n", failed);
+  r = continuum_check(rc, R, err);
 out:
   if (r) {
     di_outfile_abort(&fo);
