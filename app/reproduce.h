@@ -42,14 +42,12 @@ struct repro_ctx {
   double t_fig0;        /* start of this figure (monotonic seconds) */
 };
 
-struct repro_figure;
-typedef int (*repro_run_fn)(struct repro_ctx *rc, const struct repro_figure *f, struct di_error *err);
-
 struct repro_figure {
   const char *name;     /* --only name, e.g. "fig2" */
   const char *stem;     /* file stem: DIR/<stem>.csv, DIR/<stem>.png, plots/<stem>.gp */
   const char *title;    /* one line, for --help and the report */
-  repro_run_fn run;
+  /* compute, write DIR/<stem>.csv, append the report section (contract above) */
+  int (*run)(struct repro_ctx *rc, const struct repro_figure *f, struct di_error *err);
 };
 
 /* The figures, in order, terminated by a NULL name. */
