@@ -72,7 +72,7 @@ static int draw(const char *plots, const char *dir, const char *stem, char *why,
   char script[4096], expr[8192];
   snprintf(script, sizeof script, "%s/%s.gp", plots, stem);
   if (access(script, R_OK)) {
-    snprintf(why, nwhy, "gnuplot script %s not found (use --plots DIR)", script);
+    snprintf(why, nwhy, "gnuplot script %.400s not found (use --plots DIR)", script);
     return -1;
   }
   if (strchr(dir, '\'')) {
@@ -88,7 +88,7 @@ static int draw(const char *plots, const char *dir, const char *stem, char *why,
     return -1;
   }
   if (waitpid(pid, &st, 0) < 0 || !WIFEXITED(st) || WEXITSTATUS(st)) {
-    snprintf(why, nwhy, "gnuplot %s failed (status %d)", script, WIFEXITED(st) ? WEXITSTATUS(st) : -1);
+    snprintf(why, nwhy, "gnuplot %.400s failed (status %d)", script, WIFEXITED(st) ? WEXITSTATUS(st) : -1);
     return -1;
   }
   return 0;
