@@ -25,6 +25,10 @@ foreach(src ${DI_SH_TESTS})
   add_test(NAME ${name} COMMAND bash ${src})
   set_tests_properties(${name} PROPERTIES TIMEOUT 600
     ENVIRONMENT "DI_BIN=$<TARGET_FILE:diskimpact_cli>;DI_LIB=$<TARGET_FILE:diskimpact>;DI_SRC=${CMAKE_SOURCE_DIR};OMP_NUM_THREADS=2")
+  # whole-figure runs: in the Release suite, not in the sanitizer job (3-5x slower there)
+  if(name MATCHES "^cli_reproduce")
+    set_tests_properties(${name} PROPERTIES LABELS heavy)
+  endif()
 endforeach()
 
 # MPI tests exist only in the MPI build.

@@ -3,7 +3,7 @@
 # di_ (checked with nm, as REBOUND's CI does).
 set -u
 LIB=${DI_LIB:?set DI_LIB to libdiskimpact.a}
-bad=$(nm -g --defined-only "$LIB" | awk 'NF == 3 && $2 ~ /^[TDBRC]$/ { print $3 }' | grep -v -e '^di_' -e '^\.gomp_critical_user_' | sort -u)   # named OpenMP critical sections are runtime locks
+bad=$(nm -g --defined-only "$LIB" | awk 'NF == 3 && $2 ~ /^[TDBRC]$/ { print $3 }' | grep -v -e '^di_' -e '^\.gomp_critical_user_' -e '^__odr_asan' -e '^__asan' | sort -u)   # OpenMP critical-section locks and ASan's ODR markers are not ours
 n=$(nm -g --defined-only "$LIB" | awk 'NF == 3 && $2 ~ /^[TDBRC]$/' | wc -l)
 if [ -z "$bad" ] && [ "$n" -gt 50 ]; then
   echo "PASS: all $n exported symbols start with di_"
