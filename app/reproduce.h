@@ -68,5 +68,11 @@ double repro_now(void);
 int fig2_run(struct repro_ctx *rc, const struct repro_figure *f, struct di_error *err);
 int fig3_run(struct repro_ctx *rc, const struct repro_figure *f, struct di_error *err);
 int fig5_run(struct repro_ctx *rc, const struct repro_figure *f, struct di_error *err);
+int fig4_run(struct repro_ctx *rc, const struct repro_figure *f, struct di_error *err);
+int fig6_run(struct repro_ctx *rc, const struct repro_figure *f, struct di_error *err);
+int fig7_run(struct repro_ctx *rc, const struct repro_figure *f, struct di_error *err);
+int fig8_run(struct repro_ctx *rc, const struct repro_figure *f, struct di_error *err);
+int fig9_run(struct repro_ctx *rc, const struct repro_figure *f, struct di_error *err);
+int fig11_run(struct repro_ctx *rc, const struct repro_figure *f, struct di_error *err);
 
 #endif
