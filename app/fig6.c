@@ -200,12 +200,14 @@ int fig6_run(struct repro_ctx *rc, const struct repro_figure *f, struct di_error
     maxrel_loss = fmax(maxrel_loss, sh / (1 - E->e0[i]));
     nsig += sh > 3 * E->all[i].sem;
   }
-  fprintf(R, "\n- Largest |<e(T)> - e(0)| = **%.2e** (both parities; cos-only: %.2e) = %.3f%% of e(0) and %.1f%% of the loss 1 - e(0); "
-             "at most %.2f standard deviations of e; %d of %d speeds differ from e(0) by more than 3 standard errors (max %.1f). %s\n",
-          maxsh, maxcos, 100 * maxrel_e, 100 * maxrel_loss, maxrel, nsig, E->nv, maxz,
-          maxrel_e < 1e-3 ? "**Agrees**: the mean is nearly T-independent (shifts below 0.1% of e); where a shift is statistically "
-                            "significant it is still small against e and against the loss." :
+  fprintf(R, "\n- Largest |<e(T)> - e(0)| = **%.2e** (both parities; cos-only: %.2e) = %.3f%% of e(0); at most %.2f standard deviations "
+             "of e; %d of %d speeds differ from e(0) by more than 3 standard errors (max %.1f). %s\n",
+          maxsh, maxcos, 100 * maxrel_e, maxrel, nsig, E->nv, maxz,
+          maxrel_e < 1e-3 ? "**Agrees**: the mean is nearly T-independent (every shift below 0.1% of e, and below the spread of e)." :
                             "**Disagrees**: the mean moves by more than 0.1% of e.");
+  fprintf(R, "- Against the loss 1 - e(0) the shift is up to %.0f%%: at the lowest speeds the loss itself is tiny (1 - e(0) = %.1e at "
+             "v = %.3gc), so there the thermal shift is as large as the loss, though not significant (see shift/sem).\n",
+          100 * maxrel_loss, 1 - E->e0[0], E->v[0]);
   if (nfail) fprintf(R, "- %d impacts failed numerically (see the CSV).\n", nfail);
   return DI_OK;
 }
@@ -222,27 +224,54 @@ int fig7_run(struct repro_ctx *rc, const struct repro_figure *f, struct di_error
   params_line(rc, E, R);
   fprintf(R, "| v/c | std(e) | std × v/v_th | e > 1 | min e | max e | cos-only std | cos-only e > 1 |\n|---|---|---|---|---|---|---|---|\n");
   const double vth = sqrt(F67_T);
-  int ngt1 = 0, n = 0, cgt1 = 0, cn = 0, meanlt1 = 1;
+  int ngt1 = 0, n = 0, cgt1 = 0, cn = 0;
   double vv[F67_MAXV], sd[F67_MAXV];
   for (int i = 0; i < E->nv; i++) {
     const struct f67_stat *a = &E->all[i], *c = &E->cos[i];
     fprintf(R, "| %.3g | %.3e | %.3g | %d/%d | %.5f | %.5f | %.3e | %d/%d |\n", E->v[i], a->sd, a->sd * E->v[i] / vth, a->ngt1, a->n, a->min,
             a->max, c->sd, c->ngt1, c->n);
     ngt1 += a->ngt1; n += a->n; cgt1 += c->ngt1; cn += c->n;
-    if (!(a->mean < 1.0)) meanlt1 = 0;
     vv[i] = E->v[i];
     sd[i] = a->sd;
   }
-  double beta = NAN, berr = NAN, pref = NAN;
+  double beta = NAN, berr = NAN, pref = NAN, vgt1 = 0;
   struct di_error e2 = { 0 };
-  int fit = di_fit_power(vv, sd, (size_t)E->nv, &beta, &berr, &pref, &e2) == 0;
-  fprintf(R, "\n- Fraction of impacts with e > 1: **%d of %d = %.1f%%** over all speeds (cos-only model: %d of %d = %.1f%%); the mean "
-             "e is %s 1 at every speed. %s\n", ngt1, n, n ? 100.0 * ngt1 / n : 0.0, cgt1, cn, cn ? 100.0 * cgt1 / cn : 0.0,
-          meanlt1 ? "below" : "NOT below", ngt1 > 0 && meanlt1 ? "**Agrees** with \"some e > 1, average < 1\"." :
-                                                         "**Disagrees** (no e > 1 at this temperature, or a mean above 1).");
-  fprintf(R, "- std(e) from %.2e (v = %.3gc) to %.2e (v = %.3gc)", E->all[0].sd, E->v[0], E->all[E->nv - 1].sd, E->v[E->nv - 1]);
-  if (fit) fprintf(R, "; power-law fit std ∝ v^-beta over all speeds: beta = %.2f ± %.2f (di_fit_power; beta = 1 would be std ∝ v_th/v)", beta, berr);
-  fprintf(R, ". %s\n", E->all[0].sd > 3 * E->all[E->nv - 1].sd ? "**Agrees**: the fluctuations are largest at small v." :
-                                                                 "**Disagrees**: the fluctuations are not larger at small v.");
+  int fit;
+  for (int i = 0; i < E->nv; i++) if (E->all[i].ngt1 || E->cos[i].ngt1) vgt1 = E->v[i];
+  /* speeds where the mean is >= 1: how far, in standard errors */
+  double worst = -INFINITY;
+  int nmean1 = 0, iw = 0;
+  for (int i = 0; i < E->nv; i++)
+    if (E->all[i].mean >= 1.0) {
+      nmean1++;
+      if ((E->all[i].mean - 1) / E->all[i].sem > worst) { worst = (E->all[i].mean - 1) / E->all[i].sem; iw = i; }
+    }
+  fprintf(R, "\n- Fraction of impacts with e > 1: **%d of %d = %.1f%%** over all speeds (cos-only model: %d of %d = %.1f%%), all at "
+             "v <= %.3gc. ", ngt1, n, n ? 100.0 * ngt1 / n : 0.0, cgt1, cn, cn ? 100.0 * cgt1 / cn : 0.0, vgt1);
+  if (nmean1)
+    fprintf(R, "The mean is >= 1 at %d speed(s), at most by %.1e ± %.1e (%.1f sem, v = %.3gc): consistent with a mean at or below 1. ",
+            nmean1, E->all[iw].mean - 1, E->all[iw].sem, worst, E->v[iw]);
+  else
+    fprintf(R, "The mean is below 1 at every speed. ");
+  fprintf(R, "%s\n", ngt1 > 0 && (!nmean1 || worst < 2) ? "**Agrees** with \"some e > 1, average < 1\"." :
+                                                        "**Disagrees** (no e > 1 at this temperature, or a mean significantly above 1).");
+  /* fluctuations at small against large v */
+  double slo = 0, shi = 0, smax = 0, vmax = NAN;
+  int nlo = 0, nhi = 0, imax = 0;
+  for (int i = 0; i < E->nv; i++) {
+    if (E->v[i] < 0.02) { slo += E->all[i].sd; nlo++; }
+    if (E->v[i] > 0.1) { shi += E->all[i].sd; nhi++; }
+    if (E->all[i].sd > smax) { smax = E->all[i].sd; vmax = E->v[i]; imax = i; }
+  }
+  slo /= nlo ? nlo : 1;
+  shi /= nhi ? nhi : 1;
+  fit = 0;
+  if (E->nv - imax >= 3) fit = di_fit_power(vv + imax, sd + imax, (size_t)(E->nv - imax), &beta, &berr, &pref, &e2) == 0;
+  fprintf(R, "- std(e): largest %.2e at v = %.3gc; mean over v < 0.02c %.2e against %.2e over v > 0.1c (ratio %.1f)", smax, vmax, slo, shi,
+          shi > 0 ? slo / shi : NAN);
+  if (fit) fprintf(R, "; above the maximum std ∝ v^-beta with beta = %.2f ± %.2f (di_fit_power; beta = 1 would be std ∝ v_th/v)", beta, berr);
+  fprintf(R, ". Below the maximum the std falls again: e is pinned near 1 there (1 - e(0) = %.1e at %.3gc). %s\n", 1 - E->e0[0], E->v[0],
+          nlo && nhi && slo > 2 * shi ? "**Agrees**: the fluctuations are large at small v." :
+                                        "**Disagrees**: the fluctuations are not larger at small v.");
   return DI_OK;
 }

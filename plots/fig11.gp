@@ -17,6 +17,6 @@ set xlabel 'x / R'
 set ylabel 'y / R'
 set key top right
 set title 'Fig. 11: model A after v_i = 0.22c at T = 0.03 mc^2'
-plot in using 7:8 every ::1 with points pt 7 ps 0.25 lc rgb '#bbbbbb' title 'T = 0 (elastic reference)', \
+plot in using 7:8 every ::1 with points pt 7 ps 0.25 lc rgb '#bbbbbb' title 'T = 0, same v_i (plastic too at this orientation)', \
      in using 5:6 every ::1 with points pt 7 ps 0.35 lc rgb 'blue' title 'T = 0.03 mc^2', \
      cos(t), sin(t) with lines lw 2 lc rgb 'black' title 'initial circle'
