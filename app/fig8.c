@@ -318,7 +318,7 @@ int fig9_run(struct repro_ctx *rc, const struct repro_figure *f, struct di_error
                "half-width %.4f c. %s", c == DI_CRIT_EDROP ? "edrop" : "flips", n[c], a[c], sa[c], b[c], sb[c], chi[c], E->tol / 2,
             !(n[c] >= 3) ? "Too few temperatures for errors." :
             chi[c] < E->tol ? "**Agrees**: linear within the resolution of the search (rms residual below the final bracket width)." :
-                                  "Linear only roughly: the residuals exceed the search resolution (sample noise of the small ensembles).");
+                                  "Linear only roughly: the residuals exceed the bracket width (the largest residuals show which T leave the line; the paper too says the data leave it for slow and fast impacts).");
   fprintf(R, "\n- Slope: v_cr %s with T (a = %.3f edrop, %.3f flips); the paper's text gives no sign or values, only the linear "
              "form — a hotter lattice flipping at lower speed is the physical expectation.\n",
           a[1] < 0 && a[0] < 0 ? "decreases" : "does not decrease under both criteria", a[1], a[0]);
