@@ -12,6 +12,8 @@ set logscale xy
 set xlabel 'v_i / v_{cr}'
 set ylabel 'e'
 set key bottom left
+set xrange [0.4:2.5]
+set yrange [0.1:1.05]
 set title 'Fig. 8: e against v/v_{cr}, model A (edrop v_{cr}; bars = sem)'
 Ts = "0.02 0.025 0.03 0.035 0.04 0.045 0.05"
 plot for [T in Ts] in using (abs($1 - (T+0)) < 1e-9 ? $3 : 1/0):7:9 with yerrorlines pt 7 ps 0.8 title sprintf('T/T_0 = %s', T)
