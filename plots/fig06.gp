@@ -11,7 +11,7 @@ set grid
 set logscale x
 set xlabel 'v_i / c'
 set ylabel '<e(T)> - e(0)'
-set key top right
+set key bottom right
 set title 'Fig. 6: mean shift of e at T = 10^{-8} Mc^2 (model B, N = 437 preset)'
 plot in using 1:4:5 every ::1 with yerrorbars pt 7 lc rgb 'black' title 'both parities (854 modes), +- sem', \
      in using 1:14 every ::1 with points pt 6 lc rgb 'red' title 'cos parity only', \
