@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # The main job: `diskimpact reproduce --quick` — Figs. 2-9 and 11 of the paper on coarse
 # grids (sym4, fewer orientations/radii; under 3 minutes on 2 cores), written to out/demo/:
-# fig02.csv, fig03.csv, fig05.csv, their PNGs (gnuplot) and report.md (paper vs ours).
+# figNN.csv and figNN.png (gnuplot) for every figure, and report.md (paper vs ours).
 # The full run is `diskimpact reproduce --out DIR` (docs/reproduce.md).
 set -euo pipefail
 BUILD=${1:-build}
 mkdir -p out/demo
 "$BUILD/diskimpact" reproduce --quick --out out/demo
-echo "wrote out/demo/report.md, out/demo/fig0{2,3,5}.csv and .png"
+echo "wrote out/demo/report.md and out/demo/figNN.csv/.png for every figure"
