@@ -97,17 +97,12 @@ int fig11_run(struct repro_ctx *rc, const struct repro_figure *f, struct di_erro
   repro_progress(rc, 0, total);
   /* elastic floor: T = 0 at 0.1c, below every orientation's first flip (docs/thermal.md §3) */
   if ((r = one(b, F11_V, F11_T, &fT, &rT, err)) || (r = one(b, F11_V, 0.0, &f0, &r0, err)) || (r = one(b, F11_VEL, 0.0, &fe, &re, err))) goto out;
-  s.body = bp;
-  di_impact_opts_default(&s.impact);
-  s.impact.scheme = di_scheme_find("sym4");
-  s.impact.dt = s.impact.scheme->dt_default_lattice;
-  s.impact.seed = 1;
+  repro_spec(rc, &s, &bp, "sym4", 0.0);
   s.impact.temperature = F11_T;
   const double theta0 = 0.0;
   s.theta = &theta0;
   s.ntheta = 1;
   s.samples = samples;
-  s.threads = rc->threads;
   s.nv = nv;
   if ((r = di_sweep_bodies(&s, &bs, err))) goto out;
   for (int i = 0; i < nv; i++) vi[i] = v[i] * bs[0]->c;

@@ -25,16 +25,9 @@ static int sweep(struct repro_ctx *rc, const struct di_body_params *bp, const ch
                  struct di_body ***bodies, struct di_sweep_row **rows, double **vint, long done0, long total,
                  struct di_error *err)
 {
-  memset(s, 0, sizeof *s);
-  s->body = *bp;
-  di_impact_opts_default(&s->impact);
-  s->impact.scheme = di_scheme_find(scheme);
-  s->impact.dt = dt;
-  s->impact.seed = 1;
+  repro_spec(rc, s, bp, scheme, dt);
   s->theta = theta;
   s->ntheta = nth;
-  s->samples = 1;
-  s->threads = rc->threads;
   s->nv = nv;
   *rows = NULL;
   *vint = NULL;

@@ -89,18 +89,12 @@ int fig5_run(struct repro_ctx *rc, const struct repro_figure *f, struct di_error
   /* sweeps: one per radius (row block j < nr), then R = 20 with the 0.1% threshold (block nr) */
   for (int j = 0; j <= nr; j++) {
     struct di_sweep_spec s;
-    memset(&s, 0, sizeof s);
-    s.body.model = &di_model_lattice;
-    s.body.lattice = (struct di_lattice_params){ .radius = j < nr ? radii[j] : 20.0, .a0 = a0, .wall = DI_WALL_ALL, .disorder_seed = 1 };
-    di_impact_opts_default(&s.impact);
-    s.impact.scheme = sc;
-    s.impact.dt = dt;
-    s.impact.seed = 1;
+    struct di_body_params bp = { .model = &di_model_lattice,
+                                 .lattice = { .radius = j < nr ? radii[j] : 20.0, .a0 = a0, .wall = DI_WALL_ALL, .disorder_seed = 1 } };
+    repro_spec(rc, &s, &bp, sc->name, dt);
     if (j == nr) s.impact.contact_frac = thr_alt;
     s.theta = &theta;
     s.ntheta = 1;
-    s.samples = 1;
-    s.threads = rc->threads;
     s.nv = nv;
     struct di_body **b = NULL;
     struct di_sweep_row *rows = calloc((size_t)nv, sizeof *rows);

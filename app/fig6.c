@@ -63,19 +63,14 @@ static int run_sweep(struct repro_ctx *rc, int parity, double T, int samples, co
                      int *modes, long done0, long total, struct di_error *err)
 {
   struct di_sweep_spec s;
-  memset(&s, 0, sizeof s);
-  s.body.model = &di_model_modal;
-  s.body.modal = (struct di_modal_params){ .nmax = 30, .kmax = 30, .sigma = 1.0 / 3.0, .a0 = 500.0, .parity = parity };
-  di_impact_opts_default(&s.impact);
-  s.impact.scheme = di_scheme_find("sym4");
-  s.impact.dt = s.impact.scheme->dt_default_modal;
-  s.impact.seed = 1;
+  struct di_body_params bp = { .model = &di_model_modal,
+                               .modal = { .nmax = 30, .kmax = 30, .sigma = 1.0 / 3.0, .a0 = 500.0, .parity = parity } };
+  repro_spec(rc, &s, &bp, "sym4", 0.0);
   s.impact.temperature = T;
   const double theta0 = 0.0;
   s.theta = &theta0;
   s.ntheta = 1;
   s.samples = samples;
-  s.threads = rc->threads;
   s.nv = nv;
   struct di_body **b = NULL;
   double vi[F67_MAXV];

@@ -71,3 +71,18 @@ int repro_sweep(struct repro_ctx *rc, const struct di_sweep_spec *s, struct di_b
   struct sweep_prog p = { rc, done0, total };
   return di_sweep_run(s, bodies, rows, on_task, &p, NULL, err);
 }
+
+void repro_spec(struct repro_ctx *rc, struct di_sweep_spec *s, const struct di_body_params *bp, const char *scheme,
+                double dt)
+{
+  memset(s, 0, sizeof *s);
+  s->body = *bp;
+  di_impact_opts_default(&s->impact);
+  s->impact.scheme = di_scheme_find(scheme);
+  s->impact.dt = dt > 0 ? dt
+                        : (bp->model == &di_model_lattice ? s->impact.scheme->dt_default_lattice
+                                                          : s->impact.scheme->dt_default_modal);
+  s->impact.seed = 1;
+  s->samples = 1;
+  s->threads = rc->threads;
+}

@@ -60,6 +60,11 @@ void repro_progress(struct repro_ctx *rc, long done, long total);
 /* di_sweep_run with progress reporting (offset done0 of total for multi-sweep figures). */
 int repro_sweep(struct repro_ctx *rc, const struct di_sweep_spec *s, struct di_body *const *bodies,
                 struct di_sweep_row *rows, long done0, long total, struct di_error *err);
+/* The sweep spec every figure starts from: body bp, integrator `scheme` with
+ * dt (0 = the scheme's default for the model), seed 1, rc->threads; the caller
+ * sets speeds, orientations, samples and temperature. */
+void repro_spec(struct repro_ctx *rc, struct di_sweep_spec *s, const struct di_body_params *bp, const char *scheme,
+                double dt);
 /* Monotonic seconds. */
 double repro_now(void);
 
