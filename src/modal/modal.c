@@ -276,6 +276,23 @@ static void rim_heights(const struct di_modal *m, double y0, const double *F, co
 }
 
 /* Wall energy and forces: f[0] = -dV/dy0, f[1..N] = -dV/dQ_j (if f); work: 4 M + 2 nq. */
+/* out[k] = sum_i e[i] T[i][k] over cnt rows of an M-column table: the rim
+ * moments of the wall weights (cos or sin harmonics), by BLAS or a plain loop. */
+static void rim_moments(const double *restrict T, int cnt, int M, const double *restrict e, double *restrict out,
+                        int blas)
+{
+  if (blas) {
+    cblas_dgemv(CblasRowMajor, CblasTrans, cnt, M, 1.0, T, M, e, 1, 0.0, out, 1);
+    return;
+  }
+  memset(out, 0, sizeof(double) * M);
+  for (int i = 0; i < cnt; i++) {
+    const double *restrict row = T + (size_t)i * M;
+    const double ei = e[i];
+    for (int k = 0; k < M; k++) out[k] += ei * row[k];
+  }
+}
+
 static double wall_eval(const struct di_modal *m, const double *q, double *f, double *work,
                         double *ftot, double *ymin)
 {
@@ -307,30 +324,12 @@ static double wall_eval(const struct di_modal *m, const double *q, double *f, do
     f[0] = a0 * V1 * S;
     /* moments E_m = sum_i w_i e^{-a0 y_i} cos(m phi_i) */
     const double *restrict T = m->T + (size_t)i0 * M;
-    if (m->par.blas) {
-      cblas_dgemv(CblasRowMajor, CblasTrans, cnt, M, 1.0, T, M, e, 1, 0.0, E, 1);
-    } else {
-      memset(E, 0, sizeof(double) * M);
-      for (int i = 0; i < cnt; i++) {
-        const double *restrict row = T + (size_t)i * M;
-        const double ei = e[i];
-        for (int k = 0; k < M; k++) E[k] += ei * row[k];
-      }
-    }
+    rim_moments(T, cnt, M, e, E, m->par.blas);
     const double g = -a0 * V1;
     for (int j = 0; j < m->Nc; j++) f[1 + j] = g * (m->cp[j] * E[m->mp[j]] + m->cm[j] * E[m->mm[j]]);
     if (m->Ts) {   /* sine moments Es_m = sum_i w_i e^{-a0 y_i} sin(m phi_i) for the other parity */
       const double *restrict Ts = m->Ts + (size_t)i0 * M;
-      if (m->par.blas) {
-        cblas_dgemv(CblasRowMajor, CblasTrans, cnt, M, 1.0, Ts, M, e, 1, 0.0, Es, 1);
-      } else {
-        memset(Es, 0, sizeof(double) * M);
-        for (int i = 0; i < cnt; i++) {
-          const double *restrict row = Ts + (size_t)i * M;
-          const double ei = e[i];
-          for (int k = 0; k < M; k++) Es[k] += ei * row[k];
-        }
-      }
+      rim_moments(Ts, cnt, M, e, Es, m->par.blas);
       for (int j = m->Nc; j < N; j++) f[1 + j] = g * (m->cp[j] * Es[m->mp[j]] + m->cm[j] * Es[m->mm[j]]);
     }
   }
