@@ -358,18 +358,18 @@ void cli_body_params(struct cli *c, struct di_body_params *bp)
 void cli_impact_opts(struct cli *c, const struct di_body_params *bp, struct di_impact_opts *o)
 {
   di_impact_opts_default(o);
-  int lattice = bp->model == &di_model_lattice;
-  const char *iname = cli_str(c, "integrator", lattice ? "rk4" : "sym4");
+  const char *iname = cli_str(c, "integrator", bp->model->default_scheme);
   o->scheme = di_scheme_find(iname);
   if (!o->scheme) {
     cli_bad(c, "--integrator: '%s' is not accepted; expected %s", iname, di_scheme_names());
-    o->scheme = di_scheme_find("rk4");
+    o->scheme = di_model_default_scheme(bp->model);
   }
-  /* rkn4 assumes H0 = p^2/2m (pure drift); model B's H0 holds the mode springs. */
-  if (!lattice && strcmp(o->scheme->name, "rkn4") == 0)
-    cli_bad(c, "--integrator: rkn4 is valid only when H0 is purely kinetic (model A); for --model modal use sym4, bm4, verlet or rk4");
-  double dt0 = lattice ? o->scheme->dt_default_lattice : o->scheme->dt_default_modal;
-  o->dt = cli_num(c, "dt", dt0, 0.0, 0, 10.0, lattice ? "a positive time step in sqrt(m/kappa), at most 10" : "a positive time step in R/c, at most 10");
+  struct di_error serr = { 0 };
+  if (di_model_scheme_check(bp->model, o->scheme, &serr)) cli_bad(c, "--integrator: %s", serr.msg);
+  double dt0 = di_model_dt_default(bp->model, o->scheme);
+  char dtform[96];
+  snprintf(dtform, sizeof dtform, "a positive time step in %s, at most 10", bp->model->time_unit);
+  o->dt = cli_num(c, "dt", dt0, 0.0, 0, 10.0, dtform);
   /* critical takes --temperature LIST and parses it itself */
   int kt = opt_index(c, "temperature");
   int tlist = kt >= 0 && c->opts[kt].arg && strcmp(c->opts[kt].arg, "LIST") == 0;

@@ -108,7 +108,7 @@ int cmd_critical(int argc, char **argv)
   if (cs.ens.body.model != &di_model_lattice) cli_bad(&c, "--model: critical applies to --model lattice only (model B has no plastic flips)");
   if (!cli_has(&c, "integrator")) {   /* sym4 by default here: same e as rk4 (bench/README.md) at a third of the cost */
     cs.ens.impact.scheme = di_scheme_find("sym4");
-    if (!cli_has(&c, "dt")) cs.ens.impact.dt = cs.ens.impact.scheme->dt_default_lattice;
+    if (!cli_has(&c, "dt")) cs.ens.impact.dt = cs.ens.impact.scheme->dt_default;
   }
   cs.ens.samples = (int)cli_int(&c, "samples", 10, 1, 100000);
   long nor = cli_int(&c, "orientations", 0, 1, 72);

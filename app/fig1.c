@@ -74,7 +74,7 @@ static int ensure(struct repro_ctx *rc, struct di_error *err)
   struct di_impact_opts o;
   di_impact_opts_default(&o);
   o.scheme = di_scheme_find("sym4");
-  o.dt = o.scheme->dt_default_lattice;
+  o.dt = o.scheme->dt_default;
   o.v = F1_V * g1.b->c;
   o.observe = observe;
   o.observe_ctx = &g1.sn;
@@ -90,7 +90,7 @@ static void params(FILE *fp)
   const struct di_lattice *L = (const struct di_lattice *)g1.b;
   di_tprintf(fp, "# model A: lattice, radius 20 d0 (%d points, %d springs), theta 0, a0 100 /d0, wall all (V0 exp(-a0 y), wall at y = 0), "
                  "integrator sym4, dt %.17g sqrt(m/kappa), T 0; one impact at v %.17g c: e %.17g\n",
-             L->npoints, L->nbonds, di_scheme_find("sym4")->dt_default_lattice, F1_V, g1.res.e);
+             L->npoints, L->nbonds, di_scheme_find("sym4")->dt_default, F1_V, g1.res.e);
   di_tprintf(fp, "# units: lengths in R (= 20 d0); the wall is y = 0\n");
 }
 

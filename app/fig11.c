@@ -55,7 +55,7 @@ static int one(const struct di_body *b, double v, double T, struct fin11 *f, str
   struct di_impact_opts o;
   di_impact_opts_default(&o);
   o.scheme = di_scheme_find("sym4");
-  o.dt = o.scheme->dt_default_lattice;
+  o.dt = o.scheme->dt_default;
   o.v = v * b->c;
   o.temperature = T;
   o.seed = 1;

@@ -98,7 +98,7 @@ static int one_e(struct repro_ctx *rc, const struct di_body_params *bp, double v
   struct di_impact_opts o;
   di_impact_opts_default(&o);
   o.scheme = di_scheme_find("sym4");
-  o.dt = bp->model == &di_model_lattice ? o.scheme->dt_default_lattice : o.scheme->dt_default_modal;
+  o.dt = di_model_dt_default(bp->model, o.scheme);
   o.v = v * b->c;
   struct di_impact_result res;
   r = di_impact_run(b, &o, &res, err);
@@ -164,7 +164,7 @@ int fig2_run(struct repro_ctx *rc, const struct repro_figure *f, struct di_error
   double theta[12];
   for (int i = 0; i < nth; i++) theta[i] = M_PI * nn[i] / 72.0;
   const struct di_scheme *scA = di_scheme_find(schemeA), *scB = di_scheme_find("sym4");
-  const double dtA = scA->dt_default_lattice, dtB = scB->dt_default_modal;
+  const double dtA = scA->dt_default, dtB = scB->dt_default;
 
   struct di_body_params bpA, bpB[2];
   memset(&bpA, 0, sizeof bpA);

@@ -118,7 +118,7 @@ int fig3_run(struct repro_ctx *rc, const struct repro_figure *f, struct di_error
     struct di_impact_opts o;
     di_impact_opts_default(&o);
     o.scheme = di_scheme_find("sym4");
-    o.dt = c->lattice ? o.scheme->dt_default_lattice : o.scheme->dt_default_modal;
+    o.dt = o.scheme->dt_default;
     o.v = c->v * b->c;
     if ((r = di_hysteresis_run(b, &o, &hz, &hy, err))) goto out;
     double A = 0.0;

@@ -51,14 +51,14 @@ int fig4_run(struct repro_ctx *rc, const struct repro_figure *f, struct di_error
     if (k == 0) {
       bp[k].model = &di_model_modal;
       bp[k].modal = (struct di_modal_params){ .nmax = 30, .kmax = 30, .sigma = 1.0 / 3.0, .a0 = 500.0, .parity = DI_MODAL_ALL };
-      o[k].dt = sc->dt_default_modal;
+      o[k].dt = sc->dt_default;
       o[k].temperature = TB;
       o[k].samples = samplesB;
     } else {
       bp[k].model = &di_model_lattice;
       bp[k].lattice = (struct di_lattice_params){ .radius = 20.0, .a0 = 25.0, .wall = DI_WALL_ALL,
                                                   .kappa_disorder = k == 2 ? KAPPA_S : 0.0, .disorder_seed = 1 };
-      o[k].dt = sc->dt_default_lattice;
+      o[k].dt = sc->dt_default;
       o[k].temperature = 0.0;
       o[k].samples = 1;
     }

@@ -91,7 +91,7 @@ int fig5_run(struct repro_ctx *rc, const struct repro_figure *f, struct di_error
   const int nr = rc->quick ? 3 : 5, nv = rc->quick ? 3 : 6;
   const double a0 = 100.0, theta = M_PI / 72.0, thr_alt = 1e-3;
   const struct di_scheme *sc = di_scheme_find("sym4");
-  const double dt = sc->dt_default_lattice;
+  const double dt = sc->dt_default;
   /* task budget for the ETA: cost ~ R^3 (points x steps); count tasks weighted equally */
   long total = (long)(nr + 1) * nv, done = 0;
   int r = 0;

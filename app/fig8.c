@@ -44,7 +44,7 @@ static void spec_of(struct repro_ctx *rc, const struct f89 *E, struct di_critica
   cs->ens.body.lattice = (struct di_lattice_params){ .radius = E->radius, .a0 = 100.0, .wall = DI_WALL_ALL, .disorder_seed = 1 };
   di_impact_opts_default(&cs->ens.impact);
   cs->ens.impact.scheme = di_scheme_find("sym4");
-  cs->ens.impact.dt = cs->ens.impact.scheme->dt_default_lattice;
+  cs->ens.impact.dt = cs->ens.impact.scheme->dt_default;
   cs->ens.impact.seed = 1;
   cs->ens.theta = theta;
   cs->ens.ntheta = 1;

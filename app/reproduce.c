@@ -96,8 +96,7 @@ void repro_spec(struct repro_ctx *rc, struct di_sweep_spec *s, const struct di_b
   di_impact_opts_default(&s->impact);
   s->impact.scheme = di_scheme_find(scheme);
   s->impact.dt = dt > 0 ? dt
-                        : (bp->model == &di_model_lattice ? s->impact.scheme->dt_default_lattice
-                                                          : s->impact.scheme->dt_default_modal);
+                        : (di_model_dt_default(bp->model, s->impact.scheme));
   s->impact.seed = 1;
   s->samples = 1;
   s->threads = rc->threads;

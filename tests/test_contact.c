@@ -68,7 +68,7 @@ static void one_impact(struct di_lattice *L, const char *integ, double v)
   struct di_impact_opts o;
   di_impact_opts_default(&o);
   o.scheme = di_scheme_find(integ);
-  o.dt = o.scheme->dt_default_lattice;
+  o.dt = o.scheme->dt_default;
   o.v = v;
   struct rec r = { 0 };
   o.observe = observer;

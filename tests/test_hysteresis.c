@@ -31,7 +31,7 @@ static void run(const struct di_body_params *bp, double v, double tol, const cha
   struct di_impact_opts o;
   di_impact_opts_default(&o);
   o.scheme = di_scheme_find("sym4");
-  o.dt = bp->model == &di_model_lattice ? o.scheme->dt_default_lattice : o.scheme->dt_default_modal;
+  o.dt = di_model_dt_default(bp->model, o.scheme);
   o.v = v * b->c;
   struct di_hertz hz;
   di_hertz_default(&hz);

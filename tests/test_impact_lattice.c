@@ -25,7 +25,7 @@ static struct di_impact_result hit(struct di_lattice *L, const char *integ, doub
   struct di_impact_opts o;
   di_impact_opts_default(&o);
   o.scheme = di_scheme_find(integ);
-  o.dt = dt > 0 ? dt : o.scheme->dt_default_lattice;
+  o.dt = dt > 0 ? dt : o.scheme->dt_default;
   o.v = v;
   if (tweak) tweak(&o);
   struct di_impact_result r;

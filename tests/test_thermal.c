@@ -183,7 +183,7 @@ static double impact_e(struct di_body *b, const char *scheme, double v, double T
   struct di_impact_opts o;
   di_impact_opts_default(&o);
   o.scheme = di_scheme_find(scheme);
-  o.dt = b->model == &di_model_lattice ? o.scheme->dt_default_lattice : o.scheme->dt_default_modal;
+  o.dt = di_model_dt_default(b->model, o.scheme);
   o.v = v * b->c;
   o.temperature = T;
   o.seed = seed;

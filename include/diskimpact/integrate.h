@@ -28,8 +28,8 @@ struct di_scheme {
   int stages;            /* s: number of flow0 sub-steps (0 for RK4) */
   double a[DI_SCHEME_MAXSTAGES];      /* flow0 fractions, sum = 1 */
   double b[DI_SCHEME_MAXSTAGES + 1];  /* kick fractions, sum = 1 */
-  double dt_default_lattice;          /* default dt for model A, sqrt(m/kappa) */
-  double dt_default_modal;            /* default dt for model B, R/c */
+  double dt_default;                  /* default dt in the model's internal time unit (model A
+                                         sqrt(m/kappa), model B R/c); use di_model_dt_default() */
 };
 
 /* All schemes, terminated by a NULL name. */

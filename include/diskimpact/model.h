@@ -25,6 +25,7 @@
 
 struct di_model;
 struct di_rng;
+struct di_scheme;
 
 /* Every coordinate array (q, p, f and integrator stage copies) is allocated
  * with DI_PAD zero doubles past its n entries, so kernels may run whole SIMD
@@ -75,6 +76,19 @@ struct di_state {
 struct di_model {
   const char *name;     /* "lattice", "modal" — the --model value */
   const char *doc;      /* one line for --help */
+  /* ---- descriptor: what a caller needs to know without naming the model ---- */
+  const char *size_name;      /* what di_body_size() counts: "points", "modes" */
+  const char *size_key;       /* its JSON key / CSV column: "n_points", "n_modes" */
+  const char *length_unit;    /* internal length unit: "d0", "R" */
+  const char *time_unit;      /* internal time unit: "sqrt(m/kappa)", "R/c" */
+  const char *energy_unit;    /* thermal energy unit of --temperature: "m c^2", "M c^2" */
+  const char *default_scheme; /* integrator when none is named: "rk4", "sym4" */
+  /* Default time step of a scheme (internal time units); NULL = sc->dt_default. */
+  double (*dt_default)(const struct di_scheme *sc);
+  /* DI_EINVAL with the reason when the scheme cannot integrate this model; NULL = all can. */
+  int (*scheme_check)(const struct di_scheme *sc, struct di_error *err);
+  /* Points or modes of a body (di_body_size). */
+  int (*size)(const struct di_body *b);
   /* scratch doubles one state needs for force() */
   size_t (*work_size)(const struct di_body *b);
   void (*free)(struct di_body *b);

@@ -33,11 +33,19 @@ int di_body_create(const struct di_body_params *par, struct di_body **out, struc
   return DI_FAIL(err, DI_EINVAL, "unknown model");
 }
 
-int di_body_size(const struct di_body *b)
+int di_body_size(const struct di_body *b) { return b->model->size(b); }
+
+double di_model_dt_default(const struct di_model *m, const struct di_scheme *sc)
 {
-  if (b->model == &di_model_lattice) return ((const struct di_lattice *)b)->npoints;
-  return (int)b->n - 1;
+  return m && m->dt_default ? m->dt_default(sc) : sc->dt_default;
 }
+
+int di_model_scheme_check(const struct di_model *m, const struct di_scheme *sc, struct di_error *err)
+{
+  return m && m->scheme_check ? m->scheme_check(sc, err) : DI_OK;
+}
+
+const struct di_scheme *di_model_default_scheme(const struct di_model *m) { return di_scheme_find(m->default_scheme); }
 
 void di_body_params_estimate(const struct di_body_params *par, struct di_body_estimate *e)
 {

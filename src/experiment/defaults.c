@@ -36,15 +36,14 @@ int di_impact_opts_model_default(struct di_impact_opts *o, const struct di_model
                                  const char *integrator, struct di_error *err)
 {
   di_impact_opts_default(o);
-  const int lattice = model == NULL || model == &di_model_lattice;
-  const char *name = integrator ? integrator : (lattice ? "rk4" : "sym4");
+  if (!model) model = di_models[0];
+  const char *name = integrator ? integrator : model->default_scheme;
   o->scheme = di_scheme_find(name);
   if (!o->scheme)
     return DI_FAIL(err, DI_EINVAL, "integrator '%s' is not accepted; expected %s", name, di_scheme_names());
-  /* rkn4 assumes H0 = p^2/2m (pure drift); model B's H0 holds the mode springs. */
-  if (!lattice && strcmp(o->scheme->name, "rkn4") == 0)
-    return DI_FAIL(err, DI_EINVAL, "integrator rkn4 is valid only for model A (lattice); for model B use sym4, bm4, verlet or rk4");
-  o->dt = lattice ? o->scheme->dt_default_lattice : o->scheme->dt_default_modal;
+  int rc = di_model_scheme_check(model, o->scheme, err);
+  if (rc) return rc;
+  o->dt = di_model_dt_default(model, o->scheme);
   o->seed = 1;
   return DI_OK;
 }

@@ -6,7 +6,7 @@
 #include <string.h>
 
 #include "diskimpact/contact.h"
-#include "diskimpact/lattice.h"
+#include "diskimpact/body.h"
 
 /* Upper bound of the force history's bytes for a run of at most max_steps
  * steps: impact.c stores one (t, F) pair per step in arrays grown by
@@ -45,7 +45,7 @@ int di_impact_bounds(const struct di_body *b, const struct di_impact_opts *o, do
                      "use a larger --v", o->v / c, approach / tu, approach / o->dt, o->dt, DI_IMPACT_STEP_LIMIT);
     return DI_FAIL(err, DI_EINVAL, "--dt %g: the run may last %.3g R/c = %.3g steps (limit %.0e); use a larger --dt (the default is %g)",
                    o->dt, p->tmax / tu, p->max_steps, DI_IMPACT_STEP_LIMIT,
-                   b->model == &di_model_lattice ? o->scheme->dt_default_lattice : o->scheme->dt_default_modal);
+                   di_model_dt_default(b->model, o->scheme));
   }
   if (!(p->max_steps * n <= DI_IMPACT_WORK_LIMIT))
     return DI_FAIL(err, DI_EINVAL, "the run may take %.3g steps x %.0f coordinates = %.3g coordinate-steps (limit %.0e); "

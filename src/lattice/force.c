@@ -623,11 +623,20 @@ static int lat_init_state(const struct di_body *b, const struct di_init *ini,
 
 static int lat_defects(const struct di_body *b, const double *q) { return di_lattice_flipped(LAT(b), q); }
 
+static int lat_size(const struct di_body *b) { return LAT(b)->npoints; }
+
 static void lat_free(struct di_body *b) { di_lattice_free((struct di_lattice *)b); }
 
 const struct di_model di_model_lattice = {
   .name = "lattice",
   .doc = "model A: triangular lattice of mass points with nearest-neighbour springs",
+  .size_name = "points",
+  .size_key = "n_points",
+  .length_unit = "d0",
+  .time_unit = "sqrt(m/kappa)",
+  .energy_unit = "m c^2",
+  .default_scheme = "rk4",
+  .size = lat_size,
   .work_size = lat_work_size,
   .free = lat_free,
   .init_state = lat_init_state,

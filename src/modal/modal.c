@@ -30,6 +30,7 @@
  * every skipped node has y > y(0) + CUT/a0 >= ymin + CUT/a0.
  * Internal units R = M = c = 1; V1 = M c^2 a0 R / 2. */
 #include "diskimpact/modal.h"
+#include "diskimpact/integrate.h"
 
 #include <cblas.h>
 #include <math.h>
@@ -495,9 +496,28 @@ static int mod_init_state(const struct di_body *b, const struct di_init *ini,
 
 static void mod_free(struct di_body *b) { di_modal_free((struct di_modal *)b); }
 
+static int mod_size(const struct di_body *b) { return (int)b->n - 1; }
+
+/* rkn4 assumes H0 = p^2/2m (pure drift); model B's H0 holds the mode springs. */
+static int mod_scheme_check(const struct di_scheme *sc, struct di_error *err)
+{
+  if (strcmp(sc->name, "rkn4") == 0)
+    return DI_FAIL(err, DI_EINVAL, "integrator rkn4 is valid only for model A (lattice): it assumes H0 = p^2/2m, "
+                   "and model B's H0 holds the mode springs; for model B use sym4, bm4, verlet or rk4");
+  return DI_OK;
+}
+
 const struct di_model di_model_modal = {
   .name = "modal",
   .doc = "model B: continuum disk in free-vibration modes (Gerl & Zippelius 1999)",
+  .size_name = "modes",
+  .size_key = "n_modes",
+  .length_unit = "R",
+  .time_unit = "R/c",
+  .energy_unit = "M c^2",
+  .default_scheme = "sym4",
+  .scheme_check = mod_scheme_check,
+  .size = mod_size,
   .work_size = mod_work_size,
   .free = mod_free,
   .init_state = mod_init_state,
