@@ -1,0 +1,124 @@
+/* Pair-contact benchmark (src/pairs, docs/pairs.md): a model A disk of
+ * radius R resting on a lattice wall 8R x 2R (spacing d0), pressed 0.1 d0
+ * into the reach of the pair law (a0 = 25/d0, r0 = d0, cut 30: rc = 2.2 d0).
+ * Per size: CPU time of one cell-list evaluation (median of repeats), of the
+ * O(N^2) brute force (small sizes), of the disk's own force and of the wall's
+ * springs, and with the disk's rim points only as its set (rim_us), i.e. the cost of one force evaluation of disk + wall + contact
+ * against the disk alone. One thread, process CPU time.
+ * usage: bench_pairs [reps] */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <time.h>
+
+#include "diskimpact/lattice.h"
+#include "diskimpact/pairs.h"
+
+static double cpu_seconds(void)
+{
+  struct timespec t;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+static int cmp(const void *a, const void *b)
+{
+  double x = *(const double *)a, y = *(const double *)b;
+  return (x > y) - (x < y);
+}
+
+struct setup {
+  struct di_lattice *L;
+  struct di_lwall *W;
+  struct di_pair_law law;
+  struct di_pair_cells *cells;
+  double *qd, *fd, *work, *qw, *fw;
+  int *surf, nsurf;
+};
+
+static int setup(struct setup *S, double R)
+{
+  struct di_error err;
+  struct di_lattice_params lp = { .radius = R, .theta = 0.0, .a0 = 25.0 };
+  struct di_lwall_params wp;
+  di_lwall_params_default(&wp, R);
+  wp.y_top = 10.0;
+  if (di_lattice_create(&lp, &S->L, &err) || di_lwall_create(&wp, &S->W, &err) ||
+      di_pair_law_init(&S->law, 12.5, 25.0, 1.0, 30.0, &err)) {
+    fprintf(stderr, "bench_pairs: %s\n", err.msg);
+    return -1;
+  }
+  const int N = S->L->npoints, M = S->W->nfree;
+  S->qd = calloc(2 * (size_t)N + DI_PAD, sizeof(double));
+  S->fd = calloc(2 * (size_t)N + DI_PAD, sizeof(double));
+  S->work = calloc(S->L->body.model->work_size(&S->L->body) + DI_PAD, sizeof(double));
+  S->qw = calloc(2 * (size_t)M + DI_PAD, sizeof(double));
+  S->fw = calloc(2 * (size_t)M + DI_PAD, sizeof(double));
+  S->surf = malloc(sizeof(int) * (size_t)M);
+  S->cells = di_pair_cells_alloc();
+  double ymin = INFINITY;
+  for (int k = 0; k < N; k++) ymin = fmin(ymin, S->L->y0[k]);
+  for (int k = 0; k < N; k++) { S->qd[k] = S->L->x0[k]; S->qd[N + k] = S->L->y0[k] - ymin + 10.0 + 1.0 - 0.1; }
+  for (int k = 0; k < M; k++) { S->qw[k] = S->W->x0[k]; S->qw[M + k] = S->W->y0[k]; }
+  S->nsurf = di_lwall_surface(S->W, S->law.rc + 0.5, S->surf);
+  return 0;
+}
+
+static void teardown(struct setup *S)
+{
+  di_lattice_free(S->L);
+  di_lwall_free(S->W);
+  di_pair_cells_free(S->cells);
+  free(S->qd); free(S->fd); free(S->work); free(S->qw); free(S->fw); free(S->surf);
+}
+
+enum { T_CELL, T_RIM, T_BRUTE, T_DISK, T_WALL, NT };
+
+static double time_one(struct setup *S, int what, int reps, struct di_pair_sum *sum)
+{
+  const int N = S->L->npoints, M = S->W->nfree;
+  struct di_pair_set a = { S->qd, S->qd + N, NULL, N, S->fd, S->fd + N, 0, 0 };
+  struct di_pair_set b = { S->qw, S->qw + M, S->surf, S->nsurf, S->fw, S->fw + M, 0, 0 };
+  struct di_pair_set ar = { S->qd, S->qd + N, S->L->rim, S->L->nrim, S->fd, S->fd + N, 0, 0 };   /* rim points only */
+  double t0 = cpu_seconds();
+  for (int r = 0; r < reps; r++) {
+    if (what == T_CELL) di_pair_eval(&S->law, &a, &b, S->cells, sum, NULL, NULL);
+    else if (what == T_RIM) di_pair_eval(&S->law, &ar, &b, S->cells, sum, NULL, NULL);
+    else if (what == T_BRUTE) di_pair_eval_brute(&S->law, &a, &b, sum, NULL);
+    else if (what == T_DISK) S->L->body.model->force(&S->L->body, S->qd, S->fd, S->work);
+    else di_lwall_spring_forces(S->W, S->qw, S->fw);
+  }
+  return (cpu_seconds() - t0) / reps;
+}
+
+int main(int argc, char **argv)
+{
+  const int reps = argc > 1 ? atoi(argv[1]) : 9;
+  const double Rs[] = { 10, 20, 40, 80 };
+  printf("# bench_pairs: disk on a lattice wall 8R x 2R, a0 = 25/d0, rc = 2.2 d0; CPU us per call, median of %d\n", reps);
+  printf("%5s %7s %7s %6s %6s %9s %10s %8s %11s %9s %9s %10s\n", "R", "N_disk", "N_wall", "surf", "pairs", "cell_us",
+         "cell_ns/pt", "rim_us", "brute_us", "disk_us", "wall_us", "scene/disk");
+  for (size_t i = 0; i < sizeof Rs / sizeof Rs[0]; i++) {
+    struct setup S;
+    if (setup(&S, Rs[i])) return 1;
+    const int N = S.L->npoints, M = S.W->nfree;
+    double med[NT] = { 0 };
+    struct di_pair_sum sum = { 0 };
+    for (int w = 0; w < NT; w++) {
+      if (w == T_BRUTE && Rs[i] > 20) { med[w] = NAN; continue; }
+      double t[64];
+      const int inner = w == T_BRUTE ? 1 : (int)(2e5 / (N + M)) + 1;
+      for (int r = 0; r < reps && r < 64; r++) t[r] = time_one(&S, w, inner, &sum);
+      qsort(t, reps < 64 ? reps : 64, sizeof(double), cmp);
+      med[w] = t[(reps < 64 ? reps : 64) / 2];
+    }
+    di_pair_eval(&S.law, &(struct di_pair_set){ S.qd, S.qd + N, NULL, N, NULL, NULL, 0, 0 },
+                 &(struct di_pair_set){ S.qw, S.qw + M, S.surf, S.nsurf, NULL, NULL, 0, 0 }, S.cells, &sum, NULL, NULL);
+    printf("%5g %7d %7d %6d %6ld %9.2f %10.2f %8.2f %11.1f %9.2f %9.2f %10.2f\n", Rs[i], N, M, S.nsurf, sum.npairs,
+           1e6 * med[T_CELL], 1e9 * med[T_CELL] / (N + S.nsurf), 1e6 * med[T_RIM], 1e6 * med[T_BRUTE], 1e6 * med[T_DISK],
+           1e6 * med[T_WALL],
+           (med[T_CELL] + med[T_DISK] + med[T_WALL]) / med[T_DISK]);
+    teardown(&S);
+  }
+  return 0;
+}
