@@ -3,7 +3,7 @@
  * into the reach of the pair law (a0 = 25/d0, r0 = d0, cut 30: rc = 2.2 d0).
  * Per size: CPU time of one cell-list evaluation (median of repeats), of the
  * O(N^2) brute force (small sizes), of the disk's own force and of the wall's
- * springs, and with the disk's rim points only as its set (rim_us), i.e. the cost of one force evaluation of disk + wall + contact
+ * springs (row kernel; list_us: the spring-list reference), and with the disk's rim points only as its set (rim_us), i.e. the cost of one force evaluation of disk + wall + contact
  * against the disk alone. One thread, process CPU time.
  * usage: bench_pairs [reps] */
 #include <math.h>
@@ -32,7 +32,7 @@ struct setup {
   struct di_lwall *W;
   struct di_pair_law law;
   struct di_pair_cells *cells;
-  double *qd, *fd, *work, *qw, *fw;
+  double *qd, *fd, *work, *qw, *fw, *wwork;
   int *surf, nsurf;
 };
 
@@ -55,6 +55,7 @@ static int setup(struct setup *S, double R)
   S->qw = calloc(2 * (size_t)M + DI_PAD, sizeof(double));
   S->fw = calloc(2 * (size_t)M + DI_PAD, sizeof(double));
   S->surf = malloc(sizeof(int) * (size_t)M);
+  S->wwork = calloc(di_lwall_work_size(S->W), sizeof(double));
   S->cells = di_pair_cells_alloc();
   double ymin = INFINITY;
   for (int k = 0; k < N; k++) ymin = fmin(ymin, S->L->y0[k]);
@@ -69,10 +70,10 @@ static void teardown(struct setup *S)
   di_lattice_free(S->L);
   di_lwall_free(S->W);
   di_pair_cells_free(S->cells);
-  free(S->qd); free(S->fd); free(S->work); free(S->qw); free(S->fw); free(S->surf);
+  free(S->qd); free(S->fd); free(S->work); free(S->qw); free(S->fw); free(S->surf); free(S->wwork);
 }
 
-enum { T_CELL, T_RIM, T_BRUTE, T_DISK, T_WALL, NT };
+enum { T_CELL, T_RIM, T_BRUTE, T_DISK, T_WALL, T_LIST, NT };
 
 static double time_one(struct setup *S, int what, int reps, struct di_pair_sum *sum)
 {
@@ -86,6 +87,7 @@ static double time_one(struct setup *S, int what, int reps, struct di_pair_sum *
     else if (what == T_RIM) di_pair_eval(&S->law, &ar, &b, S->cells, sum, NULL, NULL);
     else if (what == T_BRUTE) di_pair_eval_brute(&S->law, &a, &b, sum, NULL);
     else if (what == T_DISK) S->L->body.model->force(&S->L->body, S->qd, S->fd, S->work);
+    else if (what == T_WALL) di_lwall_spring_forces_rows(S->W, S->qw, S->fw, S->wwork);
     else di_lwall_spring_forces(S->W, S->qw, S->fw);
   }
   return (cpu_seconds() - t0) / reps;
@@ -96,8 +98,8 @@ int main(int argc, char **argv)
   const int reps = argc > 1 ? atoi(argv[1]) : 9;
   const double Rs[] = { 10, 20, 40, 80 };
   printf("# bench_pairs: disk on a lattice wall 8R x 2R, a0 = 25/d0, rc = 2.2 d0; CPU us per call, median of %d\n", reps);
-  printf("%5s %7s %7s %6s %6s %9s %10s %8s %11s %9s %9s %10s\n", "R", "N_disk", "N_wall", "surf", "pairs", "cell_us",
-         "cell_ns/pt", "rim_us", "brute_us", "disk_us", "wall_us", "scene/disk");
+  printf("%5s %7s %7s %6s %6s %9s %10s %8s %11s %9s %9s %9s %10s\n", "R", "N_disk", "N_wall", "surf", "pairs", "cell_us",
+         "cell_ns/pt", "rim_us", "brute_us", "disk_us", "wall_us", "list_us", "scene/disk");
   for (size_t i = 0; i < sizeof Rs / sizeof Rs[0]; i++) {
     struct setup S;
     if (setup(&S, Rs[i])) return 1;
@@ -114,9 +116,9 @@ int main(int argc, char **argv)
     }
     di_pair_eval(&S.law, &(struct di_pair_set){ S.qd, S.qd + N, NULL, N, NULL, NULL, 0, 0 },
                  &(struct di_pair_set){ S.qw, S.qw + M, S.surf, S.nsurf, NULL, NULL, 0, 0 }, S.cells, &sum, NULL, NULL);
-    printf("%5g %7d %7d %6d %6ld %9.2f %10.2f %8.2f %11.1f %9.2f %9.2f %10.2f\n", Rs[i], N, M, S.nsurf, sum.npairs,
+    printf("%5g %7d %7d %6d %6ld %9.2f %10.2f %8.2f %11.1f %9.2f %9.2f %9.2f %10.2f\n", Rs[i], N, M, S.nsurf, sum.npairs,
            1e6 * med[T_CELL], 1e9 * med[T_CELL] / (N + S.nsurf), 1e6 * med[T_RIM], 1e6 * med[T_BRUTE], 1e6 * med[T_DISK],
-           1e6 * med[T_WALL],
+           1e6 * med[T_WALL], 1e6 * med[T_LIST],
            (med[T_CELL] + med[T_DISK] + med[T_WALL]) / med[T_DISK]);
     teardown(&S);
   }

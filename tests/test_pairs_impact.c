@@ -48,7 +48,7 @@ struct scene {
   struct di_pair_law law;
   struct di_pair_cells *cells;
   int *surf, nsurf, Nd, Nw;
-  double *qd, *pd, *fd, *qw, *pw, *fw, *work;
+  double *qd, *pd, *fd, *qw, *pw, *fw, *work, *wwork;
   double epair, support[2];
   long npairs;
 };
@@ -58,7 +58,7 @@ static void scene_force(struct scene *S)
 {
   S->disk->model->force(S->disk, S->qd, S->fd, S->work);
   if (!S->frozen) {   /* a frozen wall stays at rest: its springs are never stretched */
-    di_lwall_spring_forces(S->W, S->qw, S->fw);
+    di_lwall_spring_forces_rows(S->W, S->qw, S->fw, S->wwork);
     di_lwall_support_force(S->W, S->qw, &S->support[0], &S->support[1]);
   }
   struct di_pair_set a = { S->qd, S->qd + S->Nd, NULL, S->Nd, S->fd, S->fd + S->Nd, 0, 0 };
@@ -125,6 +125,7 @@ static void scene_init(struct scene *S, const struct di_lattice *L, const struct
   S->qd = calloc(nd, sizeof(double)); S->pd = calloc(nd, sizeof(double)); S->fd = calloc(nd, sizeof(double));
   S->qw = calloc(nw, sizeof(double)); S->pw = calloc(nw, sizeof(double)); S->fw = calloc(nw, sizeof(double));
   S->work = calloc(S->disk->model->work_size(S->disk) + DI_PAD, sizeof(double));
+  S->wwork = calloc(di_lwall_work_size(S->W), sizeof(double));
   for (int k = 0; k < S->Nw; k++) { S->qw[k] = S->W->x0[k]; S->qw[S->Nw + k] = S->W->y0[k]; }
   /* disk: rest lattice, lowest point just out of reach, COM velocity (vt, -vn), spin omega */
   const int N = S->Nd;
@@ -144,7 +145,7 @@ static void scene_free(struct scene *S)
 {
   di_lwall_free(S->W);
   di_pair_cells_free(S->cells);
-  free(S->surf); free(S->qd); free(S->pd); free(S->fd); free(S->qw); free(S->pw); free(S->fw); free(S->work);
+  free(S->surf); free(S->qd); free(S->pd); free(S->fd); free(S->qw); free(S->pw); free(S->fw); free(S->work); free(S->wwork);
 }
 
 /* Velocity Verlet (kick-drift-kick) on disk + wall until the disk has left

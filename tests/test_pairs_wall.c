@@ -93,15 +93,16 @@ static void test_forces(void)
   const struct di_body *b = &w->body;
   const int n = (int)b->n, N = w->nfree;
   double *q = calloc(n, sizeof(double)), *p = calloc(n, sizeof(double)), *f = calloc(n, sizeof(double));
+  double *work = calloc(b->model->work_size(b), sizeof(double)), *fl = calloc(n, sizeof(double));
   for (int k = 0; k < N; k++) { q[k] = w->x0[k]; q[N + k] = w->y0[k]; }
-  b->model->force(b, q, f, NULL);
+  b->model->force(b, q, f, work);
   double fm = 0;
   for (int i = 0; i < n; i++) fm = fmax(fm, fabs(f[i]));
   test_true(fm < 1e-14 && di_lwall_spring_energy(w, q) < 1e-28, "rest lattice: zero force and energy (to round-off)");
   struct di_rng rng;
   di_rng_init(&rng, 5, 0);
   for (int i = 0; i < n; i++) { q[i] += 0.05 * (di_rng_uniform(&rng) - 0.5); p[i] = di_rng_uniform(&rng) - 0.5; }
-  b->model->force(b, q, f, NULL);
+  b->model->force(b, q, f, work);
   double worst = 0, scale = 0;
   for (int t = 0; t < 40; t++) {
     int i = (int)(di_rng_uniform(&rng) * n);
@@ -113,8 +114,13 @@ static void test_forces(void)
     scale = fmax(scale, fabs(f[i]));
   }
   char what[128];
-  snprintf(what, sizeof what, "spring forces = -grad E (max diff %.2g of %.2g)", worst, scale);
+  snprintf(what, sizeof what, "spring forces (row kernel) = -grad E (max diff %.2g of %.2g)", worst, scale);
   test_true(scale > 1e-3 && worst <= 1e-7 * scale, what);
+  di_lwall_spring_forces(w, q, fl);
+  double dl = 0;
+  for (int i = 0; i < n; i++) dl = fmax(dl, fabs(fl[i] - f[i]));
+  snprintf(what, sizeof what, "row kernel = spring-list forces to round-off (max diff %.2g of %.2g)", dl, scale);
+  test_true(dl <= 1e-14 * scale, what);
   double sx = 0, sy = 0, fx = 0, fy = 0, G = 0;
   for (int k = 0; k < N; k++) { fx += f[k]; fy += f[N + k]; G += fabs(f[k]) + fabs(f[N + k]); }
   di_lwall_support_force(w, q, &sx, &sy);
@@ -128,8 +134,8 @@ static void test_forces(void)
   b->model->flow0(b, 0.1, q, p);
   test_rel(q[5], q5 + 0.1 * p[5] / 0.25, 1e-15, "flow0 moves q by h p/m_w");
   double *dq = calloc(n, sizeof(double)), *dp = calloc(n, sizeof(double));
-  b->model->deriv(b, q, p, dq, dp, NULL);
-  b->model->force(b, q, f, NULL);
+  b->model->deriv(b, q, p, dq, dp, work);
+  b->model->force(b, q, f, work);
   test_true(dq[7] == p[7] / 0.25 && memcmp(dp, f, sizeof(double) * n) == 0, "deriv = (p/m_w, force)");
   test_true(b->model->defects(b, q) == 0, "no flipped triangle at small strain");
   int k = N / 2;   /* push one point across its upper neighbours: flips */
@@ -139,7 +145,7 @@ static void test_forces(void)
   struct di_wall wo;
   b->model->wall(b, q, &wo);
   test_true(wo.force == 0.0 && wo.energy == 0.0, "no wall of its own");
-  free(q); free(p); free(f); free(dq); free(dp);
+  free(q); free(p); free(f); free(dq); free(dp); free(work); free(fl);
   di_lwall_free(w);
 }
 

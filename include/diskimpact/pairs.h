@@ -125,6 +125,12 @@ struct di_lwall {
   int *fa, *fb;         /* free end, fixed end (index into xf, yf) */
   int ntri;             /* elementary triangles (plastic-flip count) */
   int *tri;             /* 3 ntri point codes, counter-clockwise at rest: k >= 0 free k, k < 0 fixed -k-1 */
+  /* row kernel (the model table's force): every point, free or fixed, on a grid numbered row by row */
+  int ngrid;            /* points of the grid (nfree + nfixed) */
+  int *gfree, *gfixed;  /* grid index of each free / fixed point */
+  int *rstart;          /* nrows + 1: row j is grid points rstart[j] .. rstart[j+1]-1, in x order */
+  int *roff;            /* nrows: point i of row j has its up-right neighbour at i + roff[j] of row j+1, up-left at i + roff[j] - 1 */
+  int maxrow;           /* longest row */
 };
 
 /* Defaults for a disk of radius R (d0): W = 8 R, H = 2 R, d = 1, kappa_w = m_w = 1, y_top = 0. */
@@ -133,9 +139,15 @@ void di_lwall_params_default(struct di_lwall_params *par, double radius);
  * --wall-spacing, --wall-kappa, --wall-mass) on bad input. */
 int di_lwall_create(const struct di_lwall_params *par, struct di_lwall **out, struct di_error *err);
 void di_lwall_free(struct di_lwall *w);
-/* Spring energy and forces (f overwritten, 2 nfree) at q; forces = -grad of the energy. */
+/* Spring energy and forces (f overwritten, 2 nfree) at q; forces = -grad of the energy.
+ * di_lwall_spring_forces runs over the spring lists (the reference);
+ * di_lwall_spring_forces_rows is the model table's force: the same springs as
+ * contiguous runs along and between rows of the grid (vectorised, ~4x
+ * faster; equal to round-off), work = di_lwall_work_size(w) doubles. */
 double di_lwall_spring_energy(const struct di_lwall *w, const double *q);
 void di_lwall_spring_forces(const struct di_lwall *w, const double *q, double *f);
+size_t di_lwall_work_size(const struct di_lwall *w);
+void di_lwall_spring_forces_rows(const struct di_lwall *w, const double *q, double *f, double *work);
 /* Surface: the free points whose rest height is >= y_top - depth, into idx
  * (room for nfree); returns their number. depth >= rc + the largest
  * expected wall compression keeps every point within reach of a body above. */

@@ -38,6 +38,10 @@ void di_lwall_free(struct di_lwall *w)
   free(w->fa);
   free(w->fb);
   free(w->tri);
+  free(w->gfree);
+  free(w->gfixed);
+  free(w->rstart);
+  free(w->roff);
   free(w);
 }
 
@@ -102,14 +106,29 @@ static int number_points(struct di_lwall *w, struct grid *g)
   w->xf = malloc(sizeof(double) * (size_t)(nx + 1));
   w->yf = malloc(sizeof(double) * (size_t)(nx + 1));
   if (!w->x0 || !w->y0 || !w->row || !w->xf || !w->yf) return -1;
-  for (int j = 0; j < g->nrows; j++)
+  w->gfree = malloc(sizeof(int) * (size_t)(nf + 1));
+  w->gfixed = malloc(sizeof(int) * (size_t)(nx + 1));
+  w->rstart = malloc(sizeof(int) * (size_t)(g->nrows + 1));
+  w->roff = malloc(sizeof(int) * (size_t)(g->nrows + 1));
+  if (!w->gfree || !w->gfixed || !w->rstart || !w->roff) return -1;
+  int gi = 0;
+  for (int j = 0; j < g->nrows; j++) {
+    w->rstart[j] = gi;
+    /* first u of row j is -U + (U - parity) mod 2; up-right of its point i is u + 1 */
+    const int u0 = -g->U + ((g->U - row_parity(g, j)) & 1), u1 = -g->U + ((g->U - row_parity(g, j + 1)) & 1);
+    w->roff[j] = (u0 + 1 - u1) / 2;
     for (int u = -g->U; u <= g->U; u++) {
       const int *c = grid_at(g, j, u);
       if (!c) continue;
       const double x = 0.5 * d * u, y = w->par.y_top - (double)(g->nrows - 1 - j) * dy;
-      if (*c >= 0) { w->x0[*c] = x; w->y0[*c] = y; w->row[*c] = j; }
-      else { w->xf[-*c - 1] = x; w->yf[-*c - 1] = y; }
+      if (*c >= 0) { w->x0[*c] = x; w->y0[*c] = y; w->row[*c] = j; w->gfree[*c] = gi; }
+      else { w->xf[-*c - 1] = x; w->yf[-*c - 1] = y; w->gfixed[-*c - 1] = gi; }
+      gi++;
     }
+    if (gi - w->rstart[j] > w->maxrow) w->maxrow = gi - w->rstart[j];
+  }
+  w->rstart[g->nrows] = gi;
+  w->ngrid = gi;
   return 0;
 }
 
@@ -244,6 +263,69 @@ void di_lwall_spring_forces(const struct di_lwall *w, const double *q, double *f
   fixed_bonds(w, q, f, &sx, &sy);
 }
 
+/* ---- the row kernel --------------------------------------------------------
+ * Every spring joins grid points g, g + 1 of one row, or point i of row j
+ * and point i + roff (up-right) or i + roff - 1 (up-left) of row j + 1: three
+ * runs of contiguous pairs per row. Bond forces go to scratch first, then to
+ * the grid forces in separate loops, so each loop vectorises without
+ * conflicts; sqrt and divide are exact, so the AVX-512 and AVX2 clones give the
+ * same bits as the portable loop. */
+#if defined(__GNUC__) && !defined(__clang__) && (defined(__x86_64__) || defined(__i386__))
+#define LW_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
+#else
+#define LW_CLONES
+#endif
+
+size_t di_lwall_work_size(const struct di_lwall *w) { return 4 * (size_t)w->ngrid + 2 * (size_t)w->maxrow + 16; }
+
+/* tx, ty[i] = force on a[i] of the spring (a[i], b[i]), i < n */
+static LW_CLONES void run_bonds(int n, const double *restrict xa, const double *restrict ya, const double *restrict xb,
+                                const double *restrict yb, double k, double d, double *restrict tx, double *restrict ty)
+{
+  for (int i = 0; i < n; i++) {
+    const double dx = xb[i] - xa[i], dy = yb[i] - ya[i];
+    const double c = k - k * d / sqrt(dx * dx + dy * dy);   /* kappa (r - d)/r */
+    tx[i] = c * dx;
+    ty[i] = c * dy;
+  }
+}
+
+static LW_CLONES void run_add(int n, double *restrict fa, double *restrict ga, double *restrict fb, double *restrict gb,
+                              const double *restrict tx, const double *restrict ty)
+{
+  for (int i = 0; i < n; i++) { fa[i] += tx[i]; ga[i] += ty[i]; }
+  for (int i = 0; i < n; i++) { fb[i] -= tx[i]; gb[i] -= ty[i]; }
+}
+
+/* Springs between run a (points a0 ..) and run b (points b0 ..), n pairs. */
+static void run_pairs(const struct di_lwall *w, int a0, int b0, int n, const double *X, const double *Y, double *FX,
+                      double *FY, double *tx, double *ty)
+{
+  if (n <= 0) return;
+  run_bonds(n, X + a0, Y + a0, X + b0, Y + b0, w->par.kappa, w->par.spacing, tx, ty);
+  run_add(n, FX + a0, FY + a0, FX + b0, FY + b0, tx, ty);
+}
+
+void di_lwall_spring_forces_rows(const struct di_lwall *w, const double *q, double *f, double *work)
+{
+  const int G = w->ngrid, N = w->nfree;
+  double *X = work, *Y = X + G, *FX = Y + G, *FY = FX + G, *tx = FY + G, *ty = tx + w->maxrow + 8;
+  for (int k = 0; k < N; k++) { X[w->gfree[k]] = q[k]; Y[w->gfree[k]] = q[N + k]; }
+  for (int k = 0; k < w->nfixed; k++) { X[w->gfixed[k]] = w->xf[k]; Y[w->gfixed[k]] = w->yf[k]; }
+  memset(FX, 0, sizeof(double) * 2 * (size_t)G);
+  for (int j = 0; j < w->nrows; j++) {
+    const int s = w->rstart[j], n = w->rstart[j + 1] - s;
+    run_pairs(w, s, s + 1, n - 1, X, Y, FX, FY, tx, ty);   /* along the row */
+    if (j + 1 == w->nrows) continue;
+    const int s1 = w->rstart[j + 1], n1 = w->rstart[j + 2] - s1;
+    for (int t = 0; t < 2; t++) {   /* up-right (offset roff), up-left (roff - 1): i + o in [0, n1) */
+      const int o = w->roff[j] - t, i0 = o < 0 ? -o : 0, i1 = n < n1 - o ? n : n1 - o;
+      run_pairs(w, s + i0, s1 + i0 + o, i1 - i0, X, Y, FX, FY, tx, ty);
+    }
+  }
+  for (int k = 0; k < N; k++) { f[k] = FX[w->gfree[k]]; f[N + k] = FY[w->gfree[k]]; }
+}
+
 void di_lwall_support_force(const struct di_lwall *w, const double *q, double *fx, double *fy)
 {
   fixed_bonds(w, q, NULL, fx, fy);
@@ -290,7 +372,7 @@ int di_lwall_check_path(struct di_lwall_params *par, double R, double c, double 
 /* ---- the model table ------------------------------------------------------- */
 
 static int lw_size(const struct di_body *b) { return LW(b)->nfree; }
-static size_t lw_work_size(const struct di_body *b) { return 0; }
+static size_t lw_work_size(const struct di_body *b) { return di_lwall_work_size(LW(b)); }
 static void lw_free(struct di_body *b) { di_lwall_free((struct di_lwall *)b); }
 
 /* The wall at rest in its lattice (ini->v and y_gap do not apply: the wall
@@ -322,14 +404,14 @@ static void lw_flow0(const struct di_body *b, double h, double *q, double *p)
 
 static void lw_force(const struct di_body *b, const double *q, double *f, double *work)
 {
-  di_lwall_spring_forces(LW(b), q, f);
+  di_lwall_spring_forces_rows(LW(b), q, f, work);
 }
 
 static void lw_deriv(const struct di_body *b, const double *q, const double *p, double *dq, double *dp, double *work)
 {
   const double im = 1.0 / LW(b)->par.mass;
   for (size_t i = 0; i < b->n; i++) dq[i] = im * p[i];
-  di_lwall_spring_forces(LW(b), q, dp);
+  di_lwall_spring_forces_rows(LW(b), q, dp, work);
 }
 
 static double lw_energy(const struct di_body *b, const double *q, const double *p, double *work)
