@@ -93,6 +93,52 @@ static double time_one(struct setup *S, int what, int reps, struct di_pair_sum *
   return (cpu_seconds() - t0) / reps;
 }
 
+/* A-A (issue 14): two R disks touching head-on (disk 2 = disk 1 shifted up by
+ * its height + r0 - 0.1), one pair evaluation with every point and with the rims. */
+static void bench_aa(double R, int reps)
+{
+  struct di_error err;
+  struct di_lattice_params lp = { .radius = R, .theta = 0.0, .a0 = 25.0 };
+  struct di_lattice *L;
+  struct di_pair_law law;
+  if (di_lattice_create(&lp, &L, &err) || di_pair_law_init(&law, 12.5, 25.0, 1.0, 30.0, &err)) return;
+  const int N = L->npoints;
+  double *q1 = calloc(2 * (size_t)N, sizeof(double)), *q2 = calloc(2 * (size_t)N, sizeof(double));
+  double *f1 = calloc(2 * (size_t)N, sizeof(double)), *f2 = calloc(2 * (size_t)N, sizeof(double));
+  double *f0 = calloc(2 * (size_t)N + DI_PAD, sizeof(double)), *work = calloc(L->body.model->work_size(&L->body) + DI_PAD, sizeof(double));
+  double ymax = -INFINITY;
+  for (int k = 0; k < N; k++) ymax = fmax(ymax, L->y0[k]);
+  for (int k = 0; k < N; k++) {
+    q1[k] = q2[k] = L->x0[k];
+    q1[N + k] = L->y0[k] + 100.0;
+    q2[N + k] = L->y0[k] + 100.0 + 2 * ymax + 1.0 - 0.1;
+  }
+  struct di_pair_cells *c = di_pair_cells_alloc();
+  struct di_pair_sum sum;
+  double t[3][64];
+  for (int r = 0; r < reps && r < 64; r++) {
+    const int inner = (int)(2e5 / (2 * N)) + 1;
+    for (int w = 0; w < 3; w++) {
+      struct di_pair_set a = { q1, q1 + N, w == 1 ? L->rim : NULL, w == 1 ? L->nrim : N, f1, f1 + N, 0, 0 };
+      struct di_pair_set b = { q2, q2 + N, w == 1 ? L->rim : NULL, w == 1 ? L->nrim : N, f2, f2 + N, 0, 0 };
+      double t0 = cpu_seconds();
+      for (int k = 0; k < inner; k++)
+        if (w == 2) L->body.model->force(&L->body, q1, f0, work);
+        else di_pair_eval(&law, &a, &b, c, &sum, NULL, NULL);
+      t[w][r] = (cpu_seconds() - t0) / inner;
+    }
+  }
+  const int n = reps < 64 ? reps : 64;
+  for (int w = 0; w < 3; w++) qsort(t[w], n, sizeof(double), cmp);
+  const double all = t[0][n / 2], rim = t[1][n / 2], disk = t[2][n / 2];
+  printf("A-A R = %g (%d points each): pair eval %.2f us (rims %.2f us), one disk's force %.2f us; "
+         "per step 2 disks + contact / 1 disk = %.2f (rims %.2f)\n", R, N, 1e6 * all, 1e6 * rim, 1e6 * disk,
+         (2 * disk + all) / disk, (2 * disk + rim) / disk);
+  di_pair_cells_free(c);
+  free(q1); free(q2); free(f1); free(f2); free(f0); free(work);
+  di_lattice_free(L);
+}
+
 int main(int argc, char **argv)
 {
   const int reps = argc > 1 ? atoi(argv[1]) : 9;
@@ -122,5 +168,6 @@ int main(int argc, char **argv)
            (med[T_CELL] + med[T_DISK] + med[T_WALL]) / med[T_DISK]);
     teardown(&S);
   }
+  bench_aa(20.0, reps);
   return 0;
 }
