@@ -225,10 +225,8 @@ static double rigid_e(const struct di_lattice *L, double v)
   return res.e;
 }
 
-int main(int argc, char **argv)
+static int explore(int argc, char **argv, struct di_lattice *L)
 {
-  struct di_lattice *L = disk();
-  printf("disk R = %g: %d points\n", RDISK, L->npoints);
   if (argc > 2) {   /* exploration: test_pairs_impact kw d [a0 of a rigid run] */
     if (argc > 3) {
       struct di_lattice_params p = L->par;
@@ -237,14 +235,14 @@ int main(int argc, char **argv)
       di_lattice_create(&p, &L2, &err);
       rigid_e(L2, 0.1);
       di_lattice_free(L2);
-      return 0;
+      return 1;
     }
     double k = atof(argv[1]), d = atof(argv[2]);
     struct run_opts o = { .vn = 0.1, .vt = 0.0, .dt = 0.01 / sqrt(k > 0 ? fmax(1.0, k / 16) : 1.0) * (d < 1 ? d : 1.0),
                           .kappa_w = k, .mass_w = d * d, .spacing = d };
     struct run_out r = run(L, &o);
     print_run(argv[1], &r);
-    return 0;
+    return 1;
   }
   if (argc > 1 && strcmp(argv[1], "sweep") == 0) {
     rigid_e(L, 0.1);
@@ -261,8 +259,14 @@ int main(int argc, char **argv)
         snprintf(nm, sizeof nm, "d %g kw %g", d, k);
         print_run(nm, &r);
       }
-    return 0;
+    return 1;
   }
+  return 0;
+}
+
+/* 1. energy O(dt^2), momentum = support impulse */
+static void test_energy_momentum(const struct di_lattice *L)
+{
   char what[200];
   /* 1. energy O(dt^2), momentum = support impulse (kappa_w = 1, an oblique impact with spin) */
   struct run_opts o = { .vn = 0.1, .vt = 0.05, .omega = 0.004, .dt = 0.02, .kappa_w = 1.0, .mass_w = 1.0, .spacing = 1.0 };
@@ -285,9 +289,14 @@ int main(int argc, char **argv)
   snprintf(what, sizeof what, "measured contact time %.4g below the path-check bound %.4g", b.contact_time, tcb);
   test_true(b.contact_time > 0.3 * tcb && b.contact_time <= tcb, what);
 
+}
+
+/* 2. mirror symmetry */
+static void test_mirror(const struct di_lattice *L)
+{
+  char what[200];
+  struct run_opts o = { .vn = 0.1, .vt = 0.05, .dt = 0.02, .kappa_w = 1.0, .mass_w = 1.0, .spacing = 1.0 };
   /* 2. mirror symmetry: vt -> -vt, omega -> -omega */
-  o.dt = 0.02;
-  o.omega = 0.0;
   struct run_out m = run(L, &o);
   o.vt = -0.05;
   struct run_out mm = run(L, &o);
@@ -305,8 +314,14 @@ int main(int argc, char **argv)
   snprintf(what, sizeof what, "control: a slab shifted by d/4 breaks the mirror (|sum vt_out| %.2g)", dvt_s);
   test_true(dvt_s > 1e4 * (dvt + 1e-18), what);
 
+}
+
+/* 3. the stiff limit; returns e_n of the frozen wall (d = 1) */
+static double test_stiff(const struct di_lattice *L)
+{
+  char what[200];
+  struct run_opts o = { .vn = 0.1, .vt = 0.0, .dt = 0.01, .kappa_w = 1.0, .mass_w = 1.0, .spacing = 1.0 };
   /* 3. the stiff limit: e_n(kappa_w) -> e_n(frozen) as 1/kappa_w (normal impact, d = m_w = 1) */
-  o.vt = 0.0;
   const double ks[3] = { 1024, 4096, 0 };
   double ek[3];
   for (int i = 0; i < 3; i++) {
@@ -321,9 +336,16 @@ int main(int argc, char **argv)
   snprintf(what, sizeof what, "stiff wall -> frozen wall as 1/kappa_w: (e(1024) - e(oo)) / (e(4096) - e(oo)) = %.3f in [3, 5.3]", q);
   test_true(q >= 3.0 && q <= 5.3, what);
 
+  return ek[2];
+}
+
+/* 4. dense frozen wall -> rigid wall */
+static void test_dense(const struct di_lattice *L, double e_frozen1)
+{
+  char what[200];
   /* 4. a dense frozen wall -> the rigid exponential wall (same a0, V0 per point of the disk) */
   const double er = rigid_e(L, 0.1);
-  double ed[2] = { ek[2], 0 };   /* d = 1: the frozen run above */
+  double ed[2] = { e_frozen1, 0 };   /* d = 1: the frozen run above */
   const double dd[2] = { 1.0, 0.25 };
   for (int i = 1; i < 2; i++) {
     struct run_opts f = { .vn = 0.1, .dt = 0.01 * dd[i], .kappa_w = 0, .mass_w = dd[i] * dd[i], .spacing = dd[i] };
@@ -335,6 +357,16 @@ int main(int argc, char **argv)
   snprintf(what, sizeof what, "dense frozen wall -> rigid wall: |e - e_rigid| = %.3g (d = 1) -> %.3g (d = 1/4), < 1e-3 and 5x smaller",
            fabs(ed[0] - er), fabs(ed[1] - er));
   test_true(fabs(ed[1] - er) < 1e-3 && fabs(ed[1] - er) < 0.2 * fabs(ed[0] - er), what);
+}
+
+int main(int argc, char **argv)
+{
+  struct di_lattice *L = disk();
+  printf("disk R = %g: %d points\n", RDISK, L->npoints);
+  if (explore(argc, argv, L)) { di_lattice_free(L); return 0; }
+  test_energy_momentum(L);
+  test_mirror(L);
+  test_dense(L, test_stiff(L));
   di_lattice_free(L);
   return test_summary();
 }

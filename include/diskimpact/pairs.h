@@ -142,8 +142,8 @@ void di_lwall_free(struct di_lwall *w);
 /* Spring energy and forces (f overwritten, 2 nfree) at q; forces = -grad of the energy.
  * di_lwall_spring_forces runs over the spring lists (the reference);
  * di_lwall_spring_forces_rows is the model table's force: the same springs as
- * contiguous runs along and between rows of the grid (vectorised, ~4x
- * faster; equal to round-off), work = di_lwall_work_size(w) doubles. */
+ * contiguous runs along and between rows of the grid (vectorised, 2.2-2.8x
+ * faster, bench/README.md; equal to round-off), work = di_lwall_work_size(w) doubles. */
 double di_lwall_spring_energy(const struct di_lwall *w, const double *q);
 void di_lwall_spring_forces(const struct di_lwall *w, const double *q, double *f);
 size_t di_lwall_work_size(const struct di_lwall *w);
