@@ -103,7 +103,7 @@ static void bench_aa(double R, int reps)
   struct di_pair_law law;
   if (di_lattice_create(&lp, &L, &err) || di_pair_law_init(&law, 12.5, 25.0, 1.0, 30.0, &err)) return;
   const int N = L->npoints;
-  double *q1 = calloc(2 * (size_t)N, sizeof(double)), *q2 = calloc(2 * (size_t)N, sizeof(double));
+  double *q1 = calloc(2 * (size_t)N + DI_PAD, sizeof(double)), *q2 = calloc(2 * (size_t)N + DI_PAD, sizeof(double));
   double *f1 = calloc(2 * (size_t)N, sizeof(double)), *f2 = calloc(2 * (size_t)N, sizeof(double));
   double *f0 = calloc(2 * (size_t)N + DI_PAD, sizeof(double)), *work = calloc(L->body.model->work_size(&L->body) + DI_PAD, sizeof(double));
   double ymax = -INFINITY;
