@@ -12,7 +12,8 @@
  * - a stiffer wall approaches the frozen wall (the kappa_w -> oo limit), and a
  *   dense frozen wall approaches the rigid exponential wall of di_impact_run.
  * Exploration (not run by ctest): `test_pairs_impact sweep` prints e_n against
- * kappa_w and the spacing (docs/pairs.md table); `test_pairs_impact KW D`
+ * kappa_w and the spacing (docs/pairs.md table), `test_pairs_impact oblique`
+ * e_n and e_t against tan psi; `test_pairs_impact KW D`
  * one run; `test_pairs_impact 0 0 A0` the rigid wall at a0 = A0. */
 #include <stdlib.h>
 #include <string.h>
@@ -110,7 +111,7 @@ static void scene_init(struct scene *S, const struct di_lattice *L, const struct
   wp.kappa = o->kappa_w > 0 ? o->kappa_w : 1.0;
   wp.mass = o->mass_w;
   struct di_error err;
-  if (di_lwall_create(&wp, &S->W, &err) || di_pair_law_init(&S->law, 0.5 * A0, A0, 1.0, 30.0, &err)) {
+  if (di_lwall_check_path(&wp, RDISK, 1.0, o->vn, o->vt, 0.0, 1, &err) || di_lwall_create(&wp, &S->W, &err) || di_pair_law_init(&S->law, 0.5 * A0, A0, 1.0, 30.0, &err)) {
     printf("FAIL: %s\n", err.msg);
     exit(1);
   }
@@ -242,6 +243,18 @@ static int explore(int argc, char **argv, struct di_lattice *L)
                           .kappa_w = k, .mass_w = d * d, .spacing = d };
     struct run_out r = run(L, &o);
     print_run(argv[1], &r);
+    return 1;
+  }
+  if (argc > 1 && strcmp(argv[1], "oblique") == 0) {   /* e_n, e_t against tan psi (a preview for issue 13) */
+    const double ks[] = { 0.25, 4, 0 }, tp[] = { 0, 0.25, 0.5, 1, 1.5, 2, 3 };
+    printf("kappa_w tan_psi e_n e_t vt_out omega_out wall_points\n");
+    for (int ik = 0; ik < 3; ik++)
+      for (int it = 0; it < 7; it++) {
+        struct run_opts o = { .vn = 0.1, .vt = 0.1 * tp[it], .dt = 0.01, .kappa_w = ks[ik], .mass_w = 1, .spacing = 1 };
+        struct run_out r = run(L, &o);
+        const double et = tp[it] > 0 ? -(r.vt_out + RDISK * r.omega_out) / r.vt_in : NAN;
+        printf("%g %g %.6f %.6f %.6g %.6g %d\n", ks[ik], tp[it], r.e_n, et, r.vt_out, r.omega_out, r.wall_points);
+      }
     return 1;
   }
   if (argc > 1 && strcmp(argv[1], "sweep") == 0) {
