@@ -8,10 +8,10 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include <gsl/gsl_statistics_double.h>
-
+#include "diskimpact/ensemble.h"
 #include "diskimpact/extrapolate.h"
 #include "diskimpact/table.h"
+#include "diskimpact/units.h"
 #include "reproduce.h"
 
 static const double v_full[] = { 0.005, 0.01, 0.02, 0.03, 0.05, 0.07, 0.08, 0.1, 0.12, 0.14,
@@ -37,41 +37,20 @@ static int sweep(struct repro_ctx *rc, const struct di_body_params *bp, const ch
   *vint = malloc(sizeof(double) * (size_t)nv);
   *rows = calloc((size_t)di_sweep_ntasks(s), sizeof **rows);
   if (!*vint || !*rows) return DI_FAIL(err, DI_ENOMEM, "out of memory");
-  for (int i = 0; i < nv; i++) (*vint)[i] = v[i] * (*bodies)[0]->c;
+  const double c = di_body_units((*bodies)[0]).speed;
+  for (int i = 0; i < nv; i++) (*vint)[i] = v[i] * c;
   s->v = *vint;
   return repro_sweep(rc, s, *bodies, *rows, done0, total, err);
 }
 
-struct stats {
-  int n, nfail, plastic, plastic_during, nel;
-  double mean, sd, el_mean, el_sd, min, max, tau, eerr;
-};
-
-static void stats_of(const struct di_sweep_spec *s, const struct di_sweep_row *rows, int iv, double tu, struct stats *st)
+/* Per-speed statistics of one sweep (ensemble.h), contact times in R/c. */
+static int stats_of(const struct di_sweep_spec *s, const struct di_sweep_row *rows, int iv, const struct di_body *b,
+                    struct di_ensemble *st, struct di_error *err)
 {
-  const int m = s->ntheta * s->samples;
-  double e[128], el[128], tau[128];
-  memset(st, 0, sizeof *st);
-  st->min = INFINITY;
-  st->max = -INFINITY;
-  for (int j = 0; j < m && j < 128; j++) {
-    const struct di_sweep_row *r = &rows[iv * m + j];
-    if (r->status) { st->nfail++; continue; }
-    e[st->n] = r->res.e;
-    tau[st->n] = r->res.contact_time / tu;
-    st->n++;
-    if (r->res.e < st->min) st->min = r->res.e;
-    if (r->res.e > st->max) st->max = r->res.e;
-    if (r->res.energy_error > st->eerr) st->eerr = r->res.energy_error;
-    if (r->res.defects > 0) st->plastic++;
-    else el[st->nel++] = r->res.e;
-    if (r->res.defects_max > 0) st->plastic_during++;
-  }
-  st->mean = st->n ? gsl_stats_mean(e, 1, st->n) : NAN;
-  st->sd = st->n > 1 ? gsl_stats_sd_m(e, 1, st->n, st->mean) : NAN;   /* undefined for one value */
-  st->el_mean = st->nel ? gsl_stats_mean(el, 1, st->nel) : NAN;
-  st->el_sd = st->nel > 1 ? gsl_stats_sd_m(el, 1, st->nel, st->el_mean) : NAN;
-  st->tau = st->n ? gsl_stats_mean(tau, 1, st->n) : NAN;
+  struct di_ensemble_opts o;
+  di_ensemble_opts_default(&o);
+  o.time_unit = di_body_units(b).time;
+  return di_ensemble_speed(s, rows, iv, &o, st, err);
 }
 
 /* Number of rises e[i+1] > e[i] (+ tol) over i in [0, n-1) restricted to v <= vmax, and the largest rise. */
@@ -99,7 +78,7 @@ static int one_e(struct repro_ctx *rc, const struct di_body_params *bp, double v
   di_impact_opts_default(&o);
   o.scheme = di_scheme_find("sym4");
   o.dt = di_model_dt_default(bp->model, o.scheme);
-  o.v = v * b->c;
+  o.v = v * di_body_units(b).speed;
   struct di_impact_result res;
   r = di_impact_run(b, &o, &res, err);
   *e = res.e;
@@ -120,7 +99,7 @@ static int continuum_check(struct repro_ctx *rc, FILE *R, struct di_error *err)
   for (int i = 0; i < 4; i++) {
     struct di_body_params bp;
     memset(&bp, 0, sizeof bp);
-    bp.model = &di_model_modal;
+    bp.model = di_model_find("modal");
     bp.modal = (struct di_modal_params){ .nmax = K[i], .kmax = K[i], .sigma = 1.0 / 3.0, .a0 = 500.0 };
     if ((r = one_e(rc, &bp, v, &yb[i], &sz, err))) return r;
     xb[i] = 1.0 / sqrt((double)sz);
@@ -139,7 +118,7 @@ static int continuum_check(struct repro_ctx *rc, FILE *R, struct di_error *err)
   for (int i = 0; i < 3; i++) {
     struct di_body_params bp;
     memset(&bp, 0, sizeof bp);
-    bp.model = &di_model_lattice;
+    bp.model = di_model_find("lattice");
     bp.lattice = (struct di_lattice_params){ .radius = Rs[i], .theta = M_PI / 72.0, .a0 = 500.0 / Rs[i], .wall = DI_WALL_ALL, .disorder_seed = 1 };
     if ((r = one_e(rc, &bp, v, &ya[i], &sz, err))) return r;
     xa[i] = 1.0 / Rs[i];
@@ -168,12 +147,12 @@ int fig2_run(struct repro_ctx *rc, const struct repro_figure *f, struct di_error
 
   struct di_body_params bpA, bpB[2];
   memset(&bpA, 0, sizeof bpA);
-  bpA.model = &di_model_lattice;
+  bpA.model = di_model_find("lattice");
   bpA.lattice = (struct di_lattice_params){ .radius = 20.0, .a0 = 25.0, .wall = DI_WALL_ALL, .disorder_seed = 1 };
   const int nmk[2] = { 30, 50 };
   for (int m = 0; m < 2; m++) {
     memset(&bpB[m], 0, sizeof bpB[m]);
-    bpB[m].model = &di_model_modal;
+    bpB[m].model = di_model_find("modal");
     bpB[m].modal = (struct di_modal_params){ .nmax = nmk[m], .kmax = nmk[m], .sigma = 1.0 / 3.0, .a0 = 500.0 };
   }
   const long total = (long)nv * nth + 2L * nv;
@@ -182,7 +161,7 @@ int fig2_run(struct repro_ctx *rc, const struct repro_figure *f, struct di_error
   struct di_sweep_row *rA = NULL, *rB[2] = { NULL, NULL };
   double *vA = NULL, *vB[2] = { NULL, NULL };
   struct di_outfile fo = { 0 }, ft = { 0 };
-  struct stats *stA = calloc((size_t)nv, sizeof *stA), *stB[2] = { calloc((size_t)nv, sizeof *stA), calloc((size_t)nv, sizeof *stA) };
+  struct di_ensemble *stA = calloc((size_t)nv, sizeof *stA), *stB[2] = { calloc((size_t)nv, sizeof *stA), calloc((size_t)nv, sizeof *stA) };
   double *eA = malloc(sizeof(double) * nv), *eAel = malloc(sizeof(double) * nv), *eB[2] = { malloc(sizeof(double) * nv), malloc(sizeof(double) * nv) };
   int r = 0;
   memset(&sA, 0, sizeof sA);
@@ -193,19 +172,20 @@ int fig2_run(struct repro_ctx *rc, const struct repro_figure *f, struct di_error
   for (int m = 0; m < 2; m++)
     if ((r = sweep(rc, &bpB[m], "sym4", dtB, v, nv, &theta0, 1, &sB[m], &bB[m], &rB[m], &vB[m], (long)nv * nth + (long)m * nv, total, err))) goto out;
   int nmodes[2] = { di_body_size(bB[0][0]), di_body_size(bB[1][0]) };
-  const double tuA = bA[0]->radius / bA[0]->c;
+  const double tuA = di_body_units(bA[0]).time;
   int plastic_total = 0, plastic_le02 = 0, failed = 0, tasksA = nv * nth;
   double v_first_plastic = NAN;
   for (int i = 0; i < nv; i++) {
-    stats_of(&sA, rA, i, tuA, &stA[i]);
-    for (int m = 0; m < 2; m++) stats_of(&sB[m], rB[m], i, 1.0, &stB[m][i]);
-    eA[i] = stA[i].mean;
-    eAel[i] = stA[i].el_mean;
-    for (int m = 0; m < 2; m++) eB[m][i] = stB[m][i].mean;
-    plastic_total += stA[i].plastic;
-    if (v[i] <= 0.2 + 1e-12) plastic_le02 += stA[i].plastic;
-    if (stA[i].plastic && !isfinite(v_first_plastic)) v_first_plastic = v[i];
-    failed += stA[i].nfail + stB[0][i].nfail + stB[1][i].nfail;
+    if ((r = stats_of(&sA, rA, i, bA[0], &stA[i], err))) goto out;
+    for (int m = 0; m < 2; m++)
+      if ((r = stats_of(&sB[m], rB[m], i, bB[m][0], &stB[m][i], err))) goto out;
+    eA[i] = stA[i].e_mean;
+    eAel[i] = stA[i].elastic_mean;
+    for (int m = 0; m < 2; m++) eB[m][i] = stB[m][i].e_mean;
+    plastic_total += stA[i].n_plastic;
+    if (v[i] <= 0.2 + 1e-12) plastic_le02 += stA[i].n_plastic;
+    if (stA[i].n_plastic && !isfinite(v_first_plastic)) v_first_plastic = v[i];
+    failed += stA[i].n_failed + stB[0][i].n_failed + stB[1][i].n_failed;
   }
 
   /* ---- CSV: one row per speed ---- */
@@ -221,11 +201,11 @@ int fig2_run(struct repro_ctx *rc, const struct repro_figure *f, struct di_error
               "plastic = flipped triangles remaining after the impact; eA_elastic_* = over the impacts without them\n");
   di_tprintf(fp, "# units: v in c, tau in R/c\n");
   for (int i = 0; i < nv; i++) {
-    const struct stats *a = &stA[i];
-    double eemax = fmax(a->eerr, fmax(stB[0][i].eerr, stB[1][i].eerr));
-    di_tprintf(fp, "%.17g,%.17g,%.17g,%d,%d,%d,%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", v[i], a->mean,
-            a->sd, a->n, a->nfail, a->plastic, a->plastic_during, a->el_mean, a->el_sd, a->min, a->max, a->tau, stB[0][i].mean,
-            stB[1][i].mean, stB[0][i].tau, stB[1][i].tau, eemax);
+    const struct di_ensemble *a = &stA[i];
+    double eemax = fmax(a->energy_error_max, fmax(stB[0][i].energy_error_max, stB[1][i].energy_error_max));
+    di_tprintf(fp, "%.17g,%.17g,%.17g,%d,%d,%d,%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", v[i], a->e_mean,
+            a->e_std, a->n, a->n_failed, a->n_plastic, a->n_plastic_during, a->elastic_mean, a->elastic_std, a->e_min, a->e_max,
+            a->tau_mean, stB[0][i].e_mean, stB[1][i].e_mean, stB[0][i].tau_mean, stB[1][i].tau_mean, eemax);
   }
   /* per-task model-A rows, for the plastic flags */
   {
@@ -273,7 +253,7 @@ int fig2_run(struct repro_ctx *rc, const struct repro_figure *f, struct di_error
              "Files: `%s.csv` (per speed), `%s_tasks.csv` (per model-A impact).\n\n", nmodes[0], nmodes[1], f->stem, f->stem);
   di_tprintf(R, "| v/c | e_A mean ± std | plastic/n | e_A elastic-only | e_B 437 | e_B 1189 | e_A - e_B1189 |\n|---|---|---|---|---|---|---|\n");
   for (int i = 0; i < nv; i++)
-    di_tprintf(R, "| %g | %.5f ± %.5f | %d/%d | %.5f | %.5f | %.5f | %+.5f |\n", v[i], eA[i], stA[i].sd, stA[i].plastic, stA[i].n,
+    di_tprintf(R, "| %g | %.5f ± %.5f | %d/%d | %.5f | %.5f | %.5f | %+.5f |\n", v[i], eA[i], stA[i].e_std, stA[i].n_plastic, stA[i].n,
             eAel[i], eB[0][i], eB[1][i], eA[i] - eB[1][i]);
   di_tprintf(R, "\n- A vs B for v > 0.1c: max |e_A - e_B1189| = **%.4f** (at v = %gc; elastic-only A: %.4f). For v <= 0.1c: max = **%.4f** (at %gc).",
           dhi, vdhi, dhi_el, dlo, vdlo);

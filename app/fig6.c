@@ -11,9 +11,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include <gsl/gsl_statistics_double.h>
-
+#include "diskimpact/ensemble.h"
 #include "diskimpact/modal.h"
+#include "diskimpact/units.h"
 #include "diskimpact/table.h"
 #include "diskimpact/theory.h"
 #include "reproduce.h"
@@ -38,25 +38,16 @@ struct f67 {
 
 static struct f67 g_ens;
 
-static void stat_of(const struct di_sweep_row *rows, int iv, int m, struct f67_stat *st)
+/* The samples of speed iv (ensemble.h) as the figure's table needs them. */
+static int stat_of(const struct di_sweep_row *rows, int iv, int m, struct f67_stat *st, struct di_error *err)
 {
-  double *e = malloc(sizeof(double) * (size_t)m);
-  memset(st, 0, sizeof *st);
-  st->min = INFINITY;
-  st->max = -INFINITY;
-  for (int j = 0; e && j < m; j++) {
-    const struct di_sweep_row *r = &rows[(size_t)iv * m + j];
-    if (r->status) { st->nfail++; continue; }
-    e[st->n++] = r->res.e;
-    st->ngt1 += r->res.e > 1.0;
-    st->min = fmin(st->min, r->res.e);
-    st->max = fmax(st->max, r->res.e);
-    st->eerr = fmax(st->eerr, r->res.energy_error);
-  }
-  st->mean = st->n ? gsl_stats_mean(e, 1, st->n) : NAN;
-  st->sd = st->n > 1 ? gsl_stats_sd_m(e, 1, st->n, st->mean) : NAN;
-  st->sem = st->n > 1 ? st->sd / sqrt((double)st->n) : NAN;
-  free(e);
+  struct di_ensemble_opts o;
+  di_ensemble_opts_default(&o);
+  struct di_ensemble x;
+  int r = di_ensemble_rows(rows + (size_t)iv * m, m, &o, &x, err);
+  *st = (struct f67_stat){ .n = x.n, .nfail = x.n_failed, .ngt1 = x.n_gt1, .mean = x.e_mean, .sd = x.e_std, .sem = x.e_sem,
+                           .min = x.e_min, .max = x.e_max, .eerr = x.energy_error_max };
+  return r;
 }
 
 /* One model-B sweep at speeds v (c) with the given parity, temperature and samples. */
@@ -64,7 +55,7 @@ static int run_sweep(struct repro_ctx *rc, int parity, double T, int samples, co
                      int *modes, long done0, long total, struct di_error *err)
 {
   struct di_sweep_spec s;
-  struct di_body_params bp = { .model = &di_model_modal,
+  struct di_body_params bp = { .model = di_model_find("modal"),
                                .modal = { .nmax = 30, .kmax = 30, .sigma = 1.0 / 3.0, .a0 = 500.0, .parity = parity } };
   repro_spec(rc, &s, &bp, "sym4", 0.0);
   s.impact.temperature = T;
@@ -77,7 +68,8 @@ static int run_sweep(struct repro_ctx *rc, int parity, double T, int samples, co
   double vi[F67_MAXV];
   int r = di_sweep_bodies(&s, &b, err);
   if (r) return r;
-  for (int i = 0; i < nv; i++) vi[i] = v[i] * b[0]->c;
+  const double c = di_body_units(b[0]).speed;
+  for (int i = 0; i < nv; i++) vi[i] = v[i] * c;
   s.v = vi;
   *modes = di_body_size(b[0]);
   *rows = calloc((size_t)di_sweep_ntasks(&s), sizeof **rows);
@@ -113,8 +105,7 @@ static int ensemble(struct repro_ctx *rc, struct f67 *E, struct di_error *err)
   for (int i = 0; i < E->nv; i++) {
     if (r0[i].status) { r = DI_FAIL(err, r0[i].status, "T = 0, v = %g: %s", E->v[i], r0[i].msg); goto out; }
     E->e0[i] = r0[i].res.e;
-    stat_of(rA, i, E->samples, &E->all[i]);
-    stat_of(rC, i, E->samples_cos, &E->cos[i]);
+    if ((r = stat_of(rA, i, E->samples, &E->all[i], err)) || (r = stat_of(rC, i, E->samples_cos, &E->cos[i], err))) goto out;
   }
   E->elapsed = repro_now() - t0;
   E->valid = 1;

@@ -1,13 +1,13 @@
 /* Critical velocity by bracketing + bisection (diskimpact/critical.h). */
 #include "diskimpact/clock.h"
 #include "diskimpact/critical.h"
+#include "diskimpact/ensemble.h"
 
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include <gsl/gsl_fit.h>
-#include <gsl/gsl_statistics_double.h>
 
 void di_critical_spec_default(struct di_critical_spec *s)
 {
@@ -48,41 +48,34 @@ int di_critical_eval(const struct di_critical_spec *cs, struct di_body *const *b
   memset(ev, 0, sizeof *ev);
   ev->v = v;
   ev->e0 = NAN;
-  struct di_sweep_row *rows;
+  struct di_sweep_row *rows = NULL;
   int nt, rc = run_at(cs, bodies, v, cs->ens.impact.temperature, cs->ens.samples, &rows, &nt, err);
   if (rc) return rc;
-  double *e = malloc(sizeof(double) * (size_t)nt);
-  if (!e) { free(rows); return DI_FAIL(err, DI_ENOMEM, "out of memory"); }
-  int n = 0, nflip = 0;
-  double flips = 0.0;
-  for (int k = 0; k < nt; k++) {
-    if (rows[k].status) { ev->nfail++; continue; }
-    e[n++] = rows[k].res.e;
-    nflip += rows[k].res.defects >= (cs->min_flips > 0 ? cs->min_flips : 1);
-    flips += rows[k].res.defects;
-  }
+  struct di_ensemble_opts eo;
+  di_ensemble_opts_default(&eo);
+  eo.min_defects = cs->min_flips > 0 ? cs->min_flips : 1;
+  struct di_ensemble st;
+  rc = di_ensemble_rows(rows, nt, &eo, &st, err);
   free(rows);
+  if (rc) return rc;
+  const int n = st.n;
+  ev->nfail = st.n_failed;
   ev->n = n;
-  if (n * 2 < nt) {
-    free(e);
+  if (n * 2 < nt)
     return DI_FAIL(err, DI_ENUMERIC, "critical velocity: %d of %d impacts failed at v = %g (internal units)", nt - n, nt, v);
-  }
-  ev->p_flip = (double)nflip / n;
-  ev->flips_mean = flips / n;
-  ev->e_mean = gsl_stats_mean(e, 1, n);
-  ev->e_std = n > 1 ? gsl_stats_sd_m(e, 1, n, ev->e_mean) : 0.0;
-  ev->e_sem = n > 1 ? ev->e_std / sqrt((double)n) : 0.0;
-  free(e);
+  ev->p_flip = (double)st.n_plastic / n;
+  ev->flips_mean = st.defects_sum / n;
+  ev->e_mean = st.e_mean;
+  ev->e_std = n > 1 ? st.e_std : 0.0;
+  ev->e_sem = n > 1 ? st.e_sem : 0.0;
   if (cs->criterion == DI_CRIT_EDROP) {
     rc = run_at(cs, bodies, v, 0.0, 1, &rows, &nt, err);
     if (rc) return rc;
-    double s = 0.0;
-    int m = 0;
-    for (int k = 0; k < nt; k++)
-      if (!rows[k].status) { s += rows[k].res.e; m++; }
+    rc = di_ensemble_rows(rows, nt, &eo, &st, err);
     free(rows);
-    if (!m) return DI_FAIL(err, DI_ENUMERIC, "critical velocity: the T = 0 reference failed at v = %g", v);
-    ev->e0 = s / m;
+    if (rc) return rc;
+    if (!st.n) return DI_FAIL(err, DI_ENUMERIC, "critical velocity: the T = 0 reference failed at v = %g", v);
+    ev->e0 = st.e_sum / st.n;
     ev->above = ev->e_mean < ev->e0 - cs->k * ev->e_sem;
   } else {
     ev->above = ev->p_flip >= cs->frac;

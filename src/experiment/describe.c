@@ -1,0 +1,37 @@
+/* Model parameters as header text and JSON members (diskimpact/describe.h). */
+#include "diskimpact/describe.h"
+#include "diskimpact/table.h"
+
+static void json_num(FILE *fp, const char *key, double x)
+{
+  char b[DI_FMT_DOUBLE_LEN];
+  fprintf(fp, "\"%s\": %s, ", key, di_fmt_json_double(b, x));
+}
+
+static const char *wall_name(int wall) { return wall == DI_WALL_RIM ? "rim" : "all"; }
+
+void di_body_params_header(FILE *fp, const struct di_body_params *p)
+{
+  if (p->model == &di_model_lattice)
+    di_tprintf(fp, ", radius %.17g d0, a0 %.17g /d0, wall %s, kappa-disorder %.17g", p->lattice.radius, p->lattice.a0,
+               wall_name(p->lattice.wall), p->lattice.kappa_disorder);
+  else if (p->model == &di_model_modal)
+    di_tprintf(fp, ", nmax %d, kmax %.17g, sigma %.17g, a0 %.17g /R", p->modal.nmax, p->modal.kmax, p->modal.sigma, p->modal.a0);
+}
+
+void di_body_params_json(FILE *fp, const struct di_body_params *p)
+{
+  if (p->model == &di_model_lattice) {
+    json_num(fp, "radius_d0", p->lattice.radius);
+    json_num(fp, "a0", p->lattice.a0);
+    fprintf(fp, "\"wall\": \"%s\", ", wall_name(p->lattice.wall));
+    json_num(fp, "kappa_disorder", p->lattice.kappa_disorder);
+  } else if (p->model == &di_model_modal) {
+    fprintf(fp, "\"nmax\": %d, ", p->modal.nmax);
+    json_num(fp, "kmax", p->modal.kmax);
+    json_num(fp, "sigma", p->modal.sigma);
+    json_num(fp, "a0", p->modal.a0);
+  }
+}
+
+int di_body_params_oriented(const struct di_body_params *p) { return p->model == &di_model_lattice; }
