@@ -15,6 +15,7 @@
 
 #include "diskimpact/lattice.h"
 #include "diskimpact/table.h"
+#include "diskimpact/units.h"
 #include "reproduce.h"
 
 #define F1_V 0.05
@@ -62,7 +63,7 @@ static int ensure(struct repro_ctx *rc, struct di_error *err)
   if (g1.done) return DI_OK;
   struct di_body_params bp;
   memset(&bp, 0, sizeof bp);
-  bp.model = &di_model_lattice;
+  bp.model = di_model_find("lattice");
   bp.lattice = (struct di_lattice_params){ .radius = 20.0, .theta = 0.0, .a0 = 100.0, .wall = DI_WALL_ALL, .disorder_seed = 1 };
   int r = di_body_create(&bp, &g1.b, err);
   if (r) return r;
@@ -75,7 +76,7 @@ static int ensure(struct repro_ctx *rc, struct di_error *err)
   di_impact_opts_default(&o);
   o.scheme = di_scheme_find("sym4");
   o.dt = o.scheme->dt_default;
-  o.v = F1_V * g1.b->c;
+  o.v = F1_V * di_body_units(g1.b).speed;
   o.observe = observe;
   o.observe_ctx = &g1.sn;
   repro_progress(rc, 0, 1);
@@ -173,7 +174,7 @@ int fig10_run(struct repro_ctx *rc, const struct repro_figure *f, struct di_erro
   params(fp);
   di_tprintf(fp, "# peak wall force %.17g M c^2/R at t %.17g R/c; COM at (%.17g, %.17g) R; lowest point %.17g R; "
                  "own compression h %.17g R; contact region (the points carrying %g of the wall force): %d points, x from %.17g to %.17g R\n",
-             g1.sn.fmax / (g1.b->mass * g1.b->c * g1.b->c / R), g1.sn.tmax / (R / g1.b->c), mx / R, my / R, ymin / R, hcur / R,
+             g1.sn.fmax / di_body_units(g1.b).force, g1.sn.tmax / di_body_units(g1.b).time, mx / R, my / R, ymin / R, hcur / R,
              F1_CONTACT_SHARE, nc, xl / R, xr / R);
   di_tprintf(fp, "# x, y: positions at the peak force (R, wall at y = 0); x_rest, y_rest: the rest lattice about the same COM; "
                  "wall_force_rel = exp(-a0 (y - ymin)), the point's wall force over the largest\n");

@@ -14,6 +14,7 @@
 #include "diskimpact/lattice.h"
 #include "diskimpact/table.h"
 #include "diskimpact/theory.h"
+#include "diskimpact/units.h"
 #include "reproduce.h"
 
 #define F11_V 0.22
@@ -56,7 +57,7 @@ static int one(const struct di_body *b, double v, double T, struct fin11 *f, str
   di_impact_opts_default(&o);
   o.scheme = di_scheme_find("sym4");
   o.dt = o.scheme->dt_default;
-  o.v = v * b->c;
+  o.v = v * di_body_units(b).speed;
   o.temperature = T;
   o.seed = 1;
   o.task = 0;
@@ -72,7 +73,7 @@ int fig11_run(struct repro_ctx *rc, const struct repro_figure *f, struct di_erro
 {
   struct di_body_params bp;
   memset(&bp, 0, sizeof bp);
-  bp.model = &di_model_lattice;
+  bp.model = di_model_find("lattice");
   bp.lattice = (struct di_lattice_params){ .radius = 20.0, .a0 = 100.0, .wall = DI_WALL_ALL, .disorder_seed = 1 };
   struct di_body *b = NULL;
   struct fin11 fT, f0, fe;
@@ -106,7 +107,7 @@ int fig11_run(struct repro_ctx *rc, const struct repro_figure *f, struct di_erro
   s.samples = samples;
   s.nv = nv;
   if ((r = di_sweep_bodies(&s, &bs, err))) goto out;
-  for (int i = 0; i < nv; i++) vi[i] = v[i] * bs[0]->c;
+  for (int i = 0; i < nv; i++) vi[i] = v[i] * di_body_units(bs[0]).speed;
   s.v = vi;
   rows = calloc((size_t)di_sweep_ntasks(&s), sizeof *rows);
   if (!rows) { r = DI_FAIL(err, DI_ENOMEM, "out of memory"); goto out; }

@@ -15,10 +15,11 @@
 #include "diskimpact/body.h"
 #include "diskimpact/table.h"
 #include "diskimpact/hysteresis.h"
+#include "diskimpact/units.h"
 #include "reproduce.h"
 
 struct case3 {
-  int lattice;   /* 0: model B 1189 preset, 1: model A (1459 points, a0 = 25/d0, sym4, theta = 2.5 deg) */
+  int modelA;    /* 0: model B 1189 preset, 1: model A (1459 points, a0 = 25/d0, sym4, theta = 2.5 deg) */
   double v;      /* c */
 };
 
@@ -74,9 +75,9 @@ int fig3_run(struct repro_ctx *rc, const struct repro_figure *f, struct di_error
   struct di_body_params pB, pA;
   memset(&pB, 0, sizeof pB);
   memset(&pA, 0, sizeof pA);
-  pB.model = &di_model_modal;
+  pB.model = di_model_find("modal");
   pB.modal = (struct di_modal_params){ .nmax = 50, .kmax = 50, .sigma = 1.0 / 3.0, .a0 = 500.0 };
-  pA.model = &di_model_lattice;
+  pA.model = di_model_find("lattice");
   pA.lattice = (struct di_lattice_params){ .radius = 20.0, .theta = M_PI / 72.0, .a0 = 25.0, .wall = DI_WALL_ALL, .disorder_seed = 1 };
   if ((r = di_body_create(&pB, &bB, err))) goto out;
   if ((r = repro_csv_open(rc, f, &fo, "series,model,v,kind,t,h_own,approach,force,hertz_own", err))) goto out;
@@ -111,7 +112,7 @@ int fig3_run(struct repro_ctx *rc, const struct repro_figure *f, struct di_error
     repro_progress(rc, ic, total);
     const struct case3 *c = &cs[ic];
     struct di_body *b = bB;
-    if (c->lattice) {
+    if (c->modelA) {
       if (!bA && (r = di_body_create(&pA, &bA, err))) goto out;
       b = bA;
     }
@@ -119,7 +120,7 @@ int fig3_run(struct repro_ctx *rc, const struct repro_figure *f, struct di_error
     di_impact_opts_default(&o);
     o.scheme = di_scheme_find("sym4");
     o.dt = o.scheme->dt_default;
-    o.v = c->v * b->c;
+    o.v = c->v * di_body_units(b).speed;
     if ((r = di_hysteresis_run(b, &o, &hz, &hy, err))) goto out;
     double A = 0.0;
     if ((r = di_qs2d_curve_law(hy.v, hy.e < 1.0 ? hy.e : 1.0, QS_POINTS, &hz, &A, qh, qF, err))) goto out;
@@ -127,7 +128,7 @@ int fig3_run(struct repro_ctx *rc, const struct repro_figure *f, struct di_error
     for (size_t k = 0; k < hy.n; k++)
       if (hy.p[k].h_own > hy.p[kt].h_own) kt = k;
     double lin_d = linearity(&hy, kt, 1), lin_h = linearity(&hy, kt, 0);
-    const char *mn = c->lattice ? "A" : "B";
+    const char *mn = c->modelA ? "A" : "B";
     size_t every = hy.n / MAX_ROWS + 1;
     for (size_t k = 0; k < hy.n; k += every) {
       const struct di_hyst_point *p = &hy.p[k];

@@ -16,14 +16,13 @@
 #include "diskimpact/table.h"
 #include "diskimpact/lattice.h"
 #include "diskimpact/modal.h"
+#include "diskimpact/theory.h"
+#include "diskimpact/units.h"
 #include "reproduce.h"
 
 #define NCASE 3
 #define KAPPA_S 0.2
 
-/* defined in app/cmd_compress.c: period of the rigid disk on the wall in series with the
- * quasi-static 2D Hertz compliance at F = M g (README units) */
-double cmd_compress_period_series(double a0_R, double g_R);
 
 int fig4_run(struct repro_ctx *rc, const struct repro_figure *f, struct di_error *err)
 {
@@ -49,13 +48,13 @@ int fig4_run(struct repro_ctx *rc, const struct repro_figure *f, struct di_error
     o[k].seed = 1;
     o[k].threads = rc->threads;
     if (k == 0) {
-      bp[k].model = &di_model_modal;
+      bp[k].model = di_model_find("modal");
       bp[k].modal = (struct di_modal_params){ .nmax = 30, .kmax = 30, .sigma = 1.0 / 3.0, .a0 = 500.0, .parity = DI_MODAL_ALL };
       o[k].dt = sc->dt_default;
       o[k].temperature = TB;
       o[k].samples = samplesB;
     } else {
-      bp[k].model = &di_model_lattice;
+      bp[k].model = di_model_find("lattice");
       bp[k].lattice = (struct di_lattice_params){ .radius = 20.0, .a0 = 25.0, .wall = DI_WALL_ALL,
                                                   .kappa_disorder = k == 2 ? KAPPA_S : 0.0, .disorder_seed = 1 };
       o[k].dt = sc->dt_default;
@@ -64,9 +63,10 @@ int fig4_run(struct repro_ctx *rc, const struct repro_figure *f, struct di_error
     }
     if ((r = di_body_create(&bp[k], &b[k], err))) goto out;
     size[k] = di_body_size(b[k]);
-    tu[k] = b[k]->radius / b[k]->c;
-    lu[k] = b[k]->radius;
-    o[k].g = g * b[k]->c * b[k]->c / b[k]->radius;
+    const struct di_units u = di_body_units(b[k]);
+    tu[k] = u.time;
+    lu[k] = u.length;
+    o[k].g = g * u.speed * u.speed / u.length;
     o[k].tmax = tmax * tu[k];
     o[k].t_sample = every * tu[k];
   }
@@ -81,7 +81,7 @@ int fig4_run(struct repro_ctx *rc, const struct repro_figure *f, struct di_error
     emax[k] = 0.0;
     for (int s = 0; s < res[k].samples; s++) emax[k] = fmax(emax[k], res[k].energy_error[s]);
     p_rigid[k] = res[k].period_rigid / tu[k];
-    p_series[k] = cmd_compress_period_series(b[k]->a0 * b[k]->radius, g);
+    p_series[k] = di_hertz_period_series(b[k]->a0 * lu[k], g);
   }
   repro_progress(rc, total, total);
 

@@ -15,6 +15,7 @@
 #include "diskimpact/hysteresis.h"
 #include "diskimpact/table.h"
 #include "diskimpact/theory.h"
+#include "diskimpact/units.h"
 #include "reproduce.h"
 
 static const double r_full[] = { 20, 40, 60, 70, 80 };
@@ -112,7 +113,7 @@ int fig5_run(struct repro_ctx *rc, const struct repro_figure *f, struct di_error
   /* sweeps: one per radius (row block j < nr), then R = 20 with the 0.1% threshold (block nr) */
   for (int j = 0; j <= nr; j++) {
     struct di_sweep_spec s;
-    struct di_body_params bp = { .model = &di_model_lattice,
+    struct di_body_params bp = { .model = di_model_find("lattice"),
                                  .lattice = { .radius = j < nr ? radii[j] : 20.0, .a0 = a0, .wall = DI_WALL_ALL, .disorder_seed = 1 } };
     repro_spec(rc, &s, &bp, sc->name, dt);
     if (j == nr) s.impact.contact_frac = thr_alt;
@@ -124,12 +125,12 @@ int fig5_run(struct repro_ctx *rc, const struct repro_figure *f, struct di_error
     double *vi = malloc(sizeof(double) * (size_t)nv);
     if (!rows || !vi) { free(rows); free(vi); r = DI_FAIL(err, DI_ENOMEM, "out of memory"); goto out; }
     if ((r = di_sweep_bodies(&s, &b, err))) { free(rows); free(vi); goto out; }
-    for (int i = 0; i < nv; i++) vi[i] = v[i] * b[0]->c;
+    for (int i = 0; i < nv; i++) vi[i] = v[i] * di_body_units(b[0]).speed;
     s.v = vi;
     r = repro_sweep(rc, &s, b, rows, done, total, err);
     done += nv;
     npts[j] = di_body_size(b[0]);
-    const double tu = b[0]->radius / b[0]->c;
+    const double tu = di_body_units(b[0]).time;
     for (int i = 0; !r && i < nv; i++) {
       if (rows[i].status) {
         r = DI_FAIL(err, rows[i].status, "R = %g d0, v = %g: %s", s.body.lattice.radius, v[i], rows[i].msg);

@@ -40,7 +40,7 @@ static struct f89 g89;
 static void spec_of(struct repro_ctx *rc, const struct f89 *E, struct di_critical_spec *cs, const double *theta)
 {
   di_critical_spec_default(cs);
-  cs->ens.body.model = &di_model_lattice;
+  cs->ens.body.model = di_model_find("lattice");
   cs->ens.body.lattice = (struct di_lattice_params){ .radius = E->radius, .a0 = 100.0, .wall = DI_WALL_ALL, .disorder_seed = 1 };
   di_impact_opts_default(&cs->ens.impact);
   cs->ens.impact.scheme = di_scheme_find("sym4");

@@ -16,6 +16,7 @@
 #include "diskimpact/body.h"
 #include "diskimpact/impact.h"
 #include "diskimpact/modal.h"
+#include "diskimpact/units.h"
 #include "reproduce.h"
 
 static const double sig[3] = { 0.1, 1.0 / 3.0, 0.45 };
@@ -85,7 +86,7 @@ int figpoisson_run(struct repro_ctx *rc, const struct repro_figure *f, struct di
   for (int is = 0; is < 3 && !r; is++) {
     struct di_body_params bp;
     memset(&bp, 0, sizeof bp);
-    bp.model = &di_model_modal;
+    bp.model = di_model_find("modal");
     bp.modal = (struct di_modal_params){ .nmax = K, .kmax = K, .sigma = sig[is], .a0 = 500.0 };
     struct di_body *b = NULL;
     if ((r = di_body_create(&bp, &b, err))) break;
@@ -102,7 +103,7 @@ int figpoisson_run(struct repro_ctx *rc, const struct repro_figure *f, struct di
       di_impact_opts_default(&o);
       o.scheme = di_scheme_find("sym4");
       o.dt = 5e-3;
-      o.v = v[j] * b->c;
+      o.v = v[j] * di_body_units(b).speed;
       struct di_impact_result res;
       struct di_error e2 = { 0 };
       st[j] = di_impact_run(b, &o, &res, &e2);

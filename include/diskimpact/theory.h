@@ -40,6 +40,11 @@ const char *di_hertz_name(const struct di_hertz *hz);
 double di_hertz_leff(const struct di_hertz *hz, double h);
 /* h(F) of eq. (hertz); F per unit length (M c^2/R), h in R; 0 for F <= 0. */
 double di_hertz_h(const struct di_hertz *hz, double F);
+/* Small-oscillation period of a disk resting on the exponential wall under a
+ * field g: the rigid disk on the wall (stiffness a0 M g) in series with the
+ * quasi-static 2D Hertz compliance at F = M g (default law). README units:
+ * a0_R = a0 R, g_R = g R/c^2; the period in R/c (compress, Fig. 4). */
+double di_hertz_period_series(double a0_R, double g_R);
 /* h(F) has its maximum at F_max = pi Y u*, u* = K R e^{-(1+C)}, with h_max = u*
  * (dh/dF = 0 there). F(h) is single-valued only on [0, h_max]. */
 void di_hertz_max(const struct di_hertz *hz, double *F_max, double *h_max);

@@ -184,3 +184,16 @@ int di_fit_power(const double *v, const double *e, size_t n, double *alpha, doub
   if (prefactor) *prefactor = exp(c0);
   return DI_OK;
 }
+
+/* Fig. 4: the rigid disk on the exponential wall (stiffness a0 M g) in series
+ * with the 2D Hertz compliance dh/dF at F = M g (central difference, relative
+ * step 1e-4), README units. */
+double di_hertz_period_series(double a0_R, double g_R)
+{
+  struct di_hertz hz;
+  di_hertz_default(&hz);
+  double F = g_R, eps = 1e-4;
+  double dhdF = (di_hertz_h(&hz, F * (1 + eps)) - di_hertz_h(&hz, F * (1 - eps))) / (2 * eps * F);
+  double k = 1.0 / (1.0 / (a0_R * g_R) + dhdF);
+  return 2.0 * M_PI / sqrt(k);
+}
