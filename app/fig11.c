@@ -39,16 +39,7 @@ static void finish(void *ctx, const struct di_body *b, const struct di_state *s)
   f->x = malloc(sizeof(double) * (size_t)N);
   f->y = malloc(sizeof(double) * (size_t)N);
   if (!f->ok || !f->x || !f->y) { f->ok = 0; return; }
-  double mx = 0, my = 0;
-  for (int k = 0; k < N; k++) { mx += s->q[k]; my += s->q[N + k]; }
-  mx /= N;
-  my /= N;
-  const double cp = cos(f->res.rot), sp = sin(f->res.rot);
-  for (int k = 0; k < N; k++) {
-    double x = s->q[k] - mx, y = s->q[N + k] - my;
-    f->x[k] = cp * x + sp * y;
-    f->y[k] = -sp * x + cp * y;
-  }
+  di_lattice_unrotate(L, s->q, f->res.rot, NULL, NULL, f->x, f->y);
 }
 
 static int one(const struct di_body *b, double v, double T, struct fin11 *f, struct di_impact_result *res, struct di_error *err)

@@ -66,13 +66,6 @@ void di_hysteresis_free(struct di_hysteresis *hy);
 /* Trapezoidal ∮ F dx over the recorded points, x = h_own (which 0), approach (1), ymin (2). */
 double di_hysteresis_area(const struct di_hysteresis *hy, int which);
 
-/* Quasi-static curve: eq. (2d-quasi) in README units, h'' = -(h + A h')/ln(4/h),
- * with A chosen (bisection in ln A) so that its e equals e_target; n samples
- * (h, F = (h + A h')/ln(4/h)) equally spaced in time over the contact, into
- * h[n], F[n]. e_target = 1 gives A = 0 (the elastic curve). */
-int di_qs2d_curve(double v, double e_target, int n, double *A, double *h, double *F, struct di_error *err);
-/* The same with a 2D elastic law (NULL = the paper's ln(4/h); theory.h di_qs_opts.law). */
-int di_qs2d_curve_law(double v, double e_target, int n, const struct di_hertz *law, double *A, double *h, double *F,
-                      struct di_error *err);
+/* The quasi-static curves of Fig. 3 (di_qs2d_curve, di_qs2d_curve_law) are theory: theory.h. */
 
 #endif

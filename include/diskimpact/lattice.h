@@ -92,6 +92,12 @@ struct di_lattice_residual {
 };
 int di_lattice_residual(const struct di_lattice *L, const double *q, double bond_tol,
                         struct di_lattice_residual *r, struct di_error *err);
+/* Rigid motion removed (src/lattice/rigid.c): positions relative to the
+ * centroid of q (xc, yc) and, with the rotation rot (r->rot above) undone,
+ * xr = cos(rot) xc + sin(rot) yc, yr = -sin(rot) xc + cos(rot) yc; d0, each
+ * array npoints long, any may be NULL. */
+void di_lattice_unrotate(const struct di_lattice *L, const double *q, double rot, double *xc, double *yc, double *xr,
+                         double *yr);
 
 /* Continuum constants of the lattice (docs/models.md §2), in units of kappa, m, d0. */
 double di_lattice_young(void);       /* Y = 2 kappa / sqrt(3) */

@@ -180,4 +180,13 @@ double di_plastic_prefactor_2d(double p_d, double R, double Y, double M);
 int di_fit_power(const double *v, const double *e, size_t n, double *alpha, double *alpha_err,
                  double *prefactor, struct di_error *err);
 
+/* Quasi-static curve: eq. (2d-quasi) in README units, h'' = -(h + A h')/ln(4/h),
+ * with A chosen (bisection in ln A) so that its e equals e_target; n samples
+ * (h, F = (h + A h')/ln(4/h)) equally spaced in time over the contact, into
+ * h[n], F[n]. e_target = 1 gives A = 0 (the elastic curve). */
+int di_qs2d_curve(double v, double e_target, int n, double *A, double *h, double *F, struct di_error *err);
+/* The same with a 2D elastic law (NULL = the paper's ln(4/h); theory.h di_qs_opts.law). */
+int di_qs2d_curve_law(double v, double e_target, int n, const struct di_hertz *law, double *A, double *h, double *F,
+                      struct di_error *err);
+
 #endif

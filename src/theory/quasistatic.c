@@ -292,3 +292,65 @@ double di_qs3d_c1(void)
 {
   return sqrt(M_PI) * gsl_sf_gamma(0.6) / (pow(2.0, 0.2) * pow(5.0, 0.4) * gsl_sf_gamma(2.1));
 }
+
+/* ---- quasi-static curve, eq. (2d-quasi) in README units ---- */
+
+/* The curve integrates qs_rhs above (dim 2); the force is the same expression. */
+static double qs_leff(const struct di_hertz *law, double h) { return law ? di_hertz_leff(law, h) : log(4.0 / h); }
+
+int di_qs2d_curve(double v, double e_target, int n, double *A_out, double *h, double *F, struct di_error *err)
+{
+  return di_qs2d_curve_law(v, e_target, n, NULL, A_out, h, F, err);
+}
+
+int di_qs2d_curve_law(double v, double e_target, int n, const struct di_hertz *law, double *A_out, double *h, double *F,
+                      struct di_error *err)
+{
+  if (!(v > 0.0 && v < 1.0) || n < 2 || !(e_target > 0.0))
+    return DI_FAIL(err, DI_EINVAL, "quasi-static curve: need 0 < v < 1, e > 0 and n >= 2 (got v = %g, e = %g, n = %d)",
+                   v, e_target, n);
+  struct di_qs_opts qo;
+  di_qs_default(&qo);
+  qo.law = law;
+  struct di_qs_result qr;
+  double A = 0.0;
+  if (e_target < 1.0) {
+    /* e(A) decreases with A: bisection in ln A on [1e-16, 1e3] */
+    double lo = log(1e-16), hi = log(1e3);
+    qo.A = exp(hi);
+    int rc = di_qs2d_run(v, &qo, &qr, err);
+    if (rc) return rc;
+    if (qr.e > e_target)
+      return DI_FAIL(err, DI_EINVAL, "quasi-static curve: e = %g is below the largest reachable e(A = 1e3) = %g", e_target, qr.e);
+    for (int it = 0; it < 80; it++) {
+      double mid = 0.5 * (lo + hi);
+      qo.A = exp(mid);
+      if ((rc = di_qs2d_run(v, &qo, &qr, err))) return rc;
+      if (qr.e > e_target) lo = mid; else hi = mid;
+    }
+    A = exp(0.5 * (lo + hi));
+  }
+  qo.A = A;
+  int rc = di_qs2d_run(v, &qo, &qr, err);
+  if (rc) return rc;
+  struct qs_par par = { 2, A, 0.0, law };
+  gsl_odeiv2_system sys = { qs_rhs, NULL, 2, &par };
+  gsl_odeiv2_driver *d = gsl_odeiv2_driver_alloc_y_new(&sys, gsl_odeiv2_step_rk8pd, 1e-9, 1e-14, 1e-12);
+  if (!d) return DI_FAIL(err, DI_ENOMEM, "quasi-static curve: out of memory");
+  double t = 0.0, y[2] = { 0.0, v };
+  h[0] = 0.0;
+  F[0] = 0.0;
+  for (int i = 1; i < n; i++) {
+    double ti = qr.tau * i / (n - 1);
+    int s = gsl_odeiv2_driver_apply(d, &t, ti, y);
+    if (s != GSL_SUCCESS) {
+      gsl_odeiv2_driver_free(d);
+      return DI_FAIL(err, DI_ELIB, "quasi-static curve: GSL odeiv2 failed (%s) at t = %g", gsl_strerror(s), t);
+    }
+    h[i] = y[0];
+    F[i] = y[0] > 0.0 ? (y[0] + A * y[1]) / qs_leff(law, y[0]) : 0.0;
+  }
+  gsl_odeiv2_driver_free(d);
+  if (A_out) *A_out = A;
+  return DI_OK;
+}
