@@ -14,6 +14,8 @@
 #include "diskimpact/clock.h"
 #include "diskimpact/progress.h"
 #include "diskimpact/theory.h"
+#include "diskimpact/units.h"
+#include "sweep_tables.h"
 
 static const struct cli_opt critical_opts[] = {
   { "temperature", "LIST", "temperatures in m c^2, e.g. 0.03 or 0.02,0.03,0.04,0.05 (required; >= 0)" },
@@ -105,7 +107,7 @@ int cmd_critical(int argc, char **argv)
   c.val[0] = NULL;
   cli_impact_opts(&c, &cs.ens.body, &cs.ens.impact);
   c.val[0] = tlist;
-  if (cs.ens.body.model != &di_model_lattice) cli_bad(&c, "--model: critical applies to --model lattice only (model B has no plastic flips)");
+  if (!cs.ens.body.model->defects) cli_bad(&c, "--model: critical applies to --model lattice only (model B has no plastic flips)");
   if (!cli_has(&c, "integrator")) {   /* sym4 by default here: same e as rk4 (bench/README.md) at a third of the cost */
     cs.ens.impact.scheme = di_scheme_find("sym4");
     if (!cli_has(&c, "dt")) cs.ens.impact.dt = cs.ens.impact.scheme->dt_default;
@@ -139,11 +141,7 @@ int cmd_critical(int argc, char **argv)
   double max_mem = cli_max_memory(&c);
   char *vpath = NULL;
   if (!c.rc && out) {   /* both files checked before any computation */
-    size_t len = strlen(out) + 16;
-    vpath = malloc(len);
-    const char *dot = strrchr(out, '.');
-    int stem = (dot && strcmp(dot, ".csv") == 0) ? (int)(dot - out) : (int)strlen(out);
-    if (vpath) snprintf(vpath, len, "%.*s.vcr.csv", stem, out);
+    vpath = sweep_derived_path(out, ".vcr.csv");
     struct di_outplan plan = { 0 };
     di_outplan_add(&plan, "--out", out, 0);
     di_outplan_add(&plan, "--out (v_cr table)", vpath, 0);
@@ -172,7 +170,7 @@ int cmd_critical(int argc, char **argv)
     if ((rc = di_sweep_bodies(&cs.ens, &bodies, &err))) goto fail;
     if ((rc = cli_budget(&cs.ens.body, ntheta, bodies, &cs.ens.impact, rlo, runs, 0.0, 0.0, max_mem, &err))) goto fail;
   }
-  const double cu = bodies[0]->c;
+  const double cu = di_body_units(bodies[0]).speed;
   cs.v_lo = blo * cu; cs.v_hi = bhi * cu; cs.v_min = rlo * cu; cs.v_max = rhi * cu; cs.tol = tol * cu;
   /* progress estimate per temperature: 2 bracket ends + the bisection steps + the scan */
   struct crit_progress cp = { 0 };
@@ -288,17 +286,16 @@ int cmd_critical(int argc, char **argv)
     json_num(j, "cov_ab", cab, "}, ");
     json_num(j, "elapsed_s", di_clock_seconds() - t_start, "}\n");
   }
-  free(alpha_T); free(alpha_err_T);
-  free(vpath); free(res); free(scan); free(vcr); free(Tok); free(T); free(x);
-  di_sweep_bodies_free(&cs.ens, bodies);
-  free(theta);
-  return 0;
+  rc = 0;
 fail:
-  di_outfile_abort(&fo);
-  di_outfile_abort(&fv);
+  if (rc) {
+    di_outfile_abort(&fo);
+    di_outfile_abort(&fv);
+    rc = cli_report("critical", &err);
+  }
   free(alpha_T); free(alpha_err_T);
   free(vpath); free(res); free(scan); free(vcr); free(Tok); free(T); free(x);
   di_sweep_bodies_free(&cs.ens, bodies);
   free(theta);
-  return cli_report("critical", &err);
+  return rc;
 }

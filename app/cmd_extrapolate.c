@@ -6,7 +6,6 @@
  * Also the plain N-extrapolation at every a0 (the other order), to show the order matters
  * little when both laws hold. */
 #include <math.h>
-#include <omp.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -32,12 +31,16 @@ static const struct cli_opt ext_opts[] = {
   { NULL, NULL, NULL },
 };
 
-struct cell {
-  double a0;
-  int K, nmodes, status;
-  double e, energy_error;
-  char msg[512];
+struct ext_progress {
+  struct di_progress bar;
+  long done;
 };
+
+static void on_cell(void *ctx, int k, const struct di_sweep_row *row)
+{
+  struct ext_progress *p = ctx;
+  di_progress_update(&p->bar, ++p->done);
+}
 
 int cmd_extrapolate(int argc, char **argv)
 {
@@ -69,7 +72,7 @@ int cmd_extrapolate(int argc, char **argv)
     for (int j = 1; j < nn; j++) kbig = fmax(kbig, nk[j]);
     struct di_body_params bp;
     memset(&bp, 0, sizeof bp);
-    bp.model = &di_model_modal;
+    bp.model = di_model_find("modal");
     bp.modal = (struct di_modal_params){ .nmax = (int)kbig, .kmax = kbig, .sigma = sigma, .a0 = amax };
     struct di_impact_opts o;
     di_impact_opts_default(&o);
@@ -83,86 +86,28 @@ int cmd_extrapolate(int argc, char **argv)
     return cli_fail(&c);
   }
   const int ncell = na * nn;
-  struct cell *cell = calloc((size_t)ncell, sizeof *cell);
-  const struct di_scheme *sym4 = di_scheme_find("sym4");
-  if (threads > 0) omp_set_num_threads(threads);
-  struct di_progress bar;
-  long ndone = 0;
-  di_progress_init(&bar, "extrapolate", ncell, "impacts", cli_has(&c, "quiet") ? NULL : stderr);
-#pragma omp parallel for schedule(dynamic)
-  for (int k = 0; k < ncell; k++) {
-    struct cell *x = &cell[k];
-    x->a0 = a0[k % na];
-    x->K = (int)nk[k / na];
-    struct di_body_params bp;
-    memset(&bp, 0, sizeof bp);
-    bp.model = &di_model_modal;
-    bp.modal = (struct di_modal_params){ .nmax = x->K, .kmax = x->K, .sigma = sigma, .a0 = x->a0 };
-    struct di_error e2 = { 0 };
-    struct di_body *b = NULL;
-    x->status = di_body_create(&bp, &b, &e2);
-    if (!x->status) {
-      x->nmodes = di_body_size(b);
-      struct di_impact_opts o;
-      di_impact_opts_default(&o);
-      o.scheme = sym4;
-      o.dt = dt0 * fmin(1.0, 500.0 / x->a0);  /* the wall's stiffness sets the fastest time scale */
-      o.v = v * b->c;
-      struct di_impact_result r;
-      x->status = di_impact_run(b, &o, &r, &e2);
-      if (!x->status) {
-        x->e = r.e;
-        x->energy_error = r.energy_error;
-      }
-      di_body_free(b);
-    }
-    if (x->status) snprintf(x->msg, sizeof x->msg, "%s", e2.msg);
-#pragma omp critical(di_extrapolate_progress)
-    di_progress_update(&bar, ++ndone);
+  if (na > DI_EXTRAP_MAX || nn > DI_EXTRAP_MAX) {
+    rc = DI_FAIL(&err, DI_EINVAL, "--a0 and --nk: at most %d values each", DI_EXTRAP_MAX);
+    goto fail0;
   }
-  di_progress_end(&bar);
-  for (int k = 0; k < ncell; k++)
-    if (cell[k].status) {
-      rc = DI_FAIL(&err, cell[k].status, "a0 = %g, K = %d: %s", cell[k].a0, cell[k].K, cell[k].msg);
-      goto fail;
-    }
-
-  /* step 1: a0 -> inf at each K; step 2: N -> inf of those */
-  double *x = malloc(sizeof(double) * (size_t)(na + nn)), *y = malloc(sizeof(double) * (size_t)(na + nn));
-  double *eK = malloc(sizeof(double) * (size_t)nn), *wK = malloc(sizeof(double) * (size_t)nn), *xN = malloc(sizeof(double) * (size_t)nn);
-  struct di_linfit *fa = calloc((size_t)nn, sizeof *fa), *fn = calloc((size_t)na, sizeof *fn), fall;
-  int weights_ok = 1;
-  for (int j = 0; j < nn; j++) {
-    for (int i = 0; i < na; i++) {
-      x[i] = 1.0 / cell[j * na + i].a0;  /* 1/(a0 R), R = 1 */
-      y[i] = cell[j * na + i].e;
-    }
-    if ((rc = di_linfit(x, y, NULL, (size_t)na, &fa[j], &err))) goto fail2;
-    eK[j] = fa[j].c0;
-    xN[j] = 1.0 / sqrt((double)cell[j * na].nmodes);
-    wK[j] = isfinite(fa[j].c0_err) && fa[j].c0_err > 0 ? 1.0 / (fa[j].c0_err * fa[j].c0_err) : 0.0;
-    if (!(wK[j] > 0)) weights_ok = 0;
-  }
-  if ((rc = di_linfit(xN, eK, weights_ok ? wK : NULL, (size_t)nn, &fall, &err))) goto fail2;
-  for (int i = 0; i < na; i++) {
-    for (int j = 0; j < nn; j++) {
-      x[j] = xN[j];
-      y[j] = cell[j * na + i].e;
-    }
-    if ((rc = di_linfit(x, y, NULL, (size_t)nn, &fn[i], &err))) goto fail2;
-  }
-
-  /* the other order: N -> inf first, then a0 -> inf (unweighted: a cross-check of the ordering) */
-  struct di_linfit falt;
-  for (int i = 0; i < na; i++) {
-    x[i] = 1.0 / a0[i];
-    y[i] = fn[i].c0;
-  }
-  if ((rc = di_linfit(x, y, NULL, (size_t)na, &falt, &err))) goto fail2;
+  int K[DI_EXTRAP_MAX];
+  for (int j = 0; j < nn; j++) K[j] = (int)nk[j];
+  double *e = calloc((size_t)ncell, sizeof *e), *eerr = calloc((size_t)ncell, sizeof *eerr);
+  int *nmodes = calloc((size_t)ncell, sizeof *nmodes);
+  struct di_extrap_fit *fit = calloc(1, sizeof *fit);
+  struct ext_progress pg = { .done = 0 };
+  struct di_extrap_grid g = { .v = v, .sigma = sigma, .dt0 = dt0, .a0 = a0, .na = na, .K = K, .nk = nn, .threads = threads,
+                              .progress = on_cell, .ctx = &pg };
+  if (!e || !eerr || !nmodes || !fit) { rc = DI_FAIL(&err, DI_ENOMEM, "out of memory"); goto fail; }
+  di_progress_init(&pg.bar, "extrapolate", ncell, "impacts", cli_has(&c, "quiet") ? NULL : stderr);
+  rc = di_extrap_grid_run(&g, e, eerr, nmodes, &err);
+  di_progress_end(&pg.bar);
+  if (rc || (rc = di_extrap_grid_fit(&g, e, nmodes, fit, &err))) goto fail;
+  const struct di_linfit *fa = fit->per_K, *fn = fit->per_a0, fall = fit->limit, falt = fit->other;
   FILE *fps[2] = { stdout, NULL };
   struct di_outfile fo = { 0 };
   if (out) {
-    if ((rc = di_outfile_open(&fo, out, &err))) goto fail2;
+    if ((rc = di_outfile_open(&fo, out, &err))) goto fail;
     fps[1] = fo.fp;
     di_table_begin(fo.fp, "a0,K,n_modes,inv_a0R,inv_sqrtN,e,energy_error", argc, argv);
     di_tprintf(fo.fp, "# model modal, v %.17g c, sigma %.17g, integrator sym4, dt %.17g x min(1, 500/a0) R/c, T = 0; "
@@ -174,7 +119,7 @@ int cmd_extrapolate(int argc, char **argv)
     const char *pre = f ? "# " : "";
     di_tprintf(fp, "%sstep 1 (a0 -> inf at each K, gsl_fit_linear in 1/(a0 R)):\n", pre);
     for (int j = 0; j < nn; j++)
-      di_tprintf(fp, "%s  K %d, N %d: e_inf = %.10f +- %.2g (slope %.6g, chisq %.3g)\n", pre, (int)nk[j], cell[j * na].nmodes,
+      di_tprintf(fp, "%s  K %d, N %d: e_inf = %.10f +- %.2g (slope %.6g, chisq %.3g)\n", pre, (int)nk[j], nmodes[j * na],
               fa[j].c0, fa[j].c0_err, fa[j].c1, fa[j].chisq);
     di_tprintf(fp, "%sstep 2 (N -> inf, gsl_fit_%slinear in 1/sqrt(N)): e(a0 -> inf, N -> inf) = %.10f +- %.2g (slope %.6g, chisq %.3g)\n",
             pre, fall.weighted ? "w" : "", fall.c0, fall.c0_err, fall.c1, fall.chisq);
@@ -186,18 +131,17 @@ int cmd_extrapolate(int argc, char **argv)
   }
   if (out) {
     for (int k = 0; k < ncell; k++)
-      di_tprintf(fo.fp, "%.17g,%d,%d,%.17g,%.17g,%.17g,%.17g\n", cell[k].a0, cell[k].K, cell[k].nmodes, 1.0 / cell[k].a0,
-              1.0 / sqrt((double)cell[k].nmodes), cell[k].e, cell[k].energy_error);
+      di_tprintf(fo.fp, "%.17g,%d,%d,%.17g,%.17g,%.17g,%.17g\n", a0[k % na], K[k / na], nmodes[k], 1.0 / a0[k % na],
+              1.0 / sqrt((double)nmodes[k]), e[k], eerr[k]);
     di_tprintf(fo.fp, "# extrapolated,e_inf,e_inf_err\n# extrapolated,%.17g,%.17g\n", fall.c0, fall.c0_err);
-    if ((rc = di_outfile_commit(&fo, &err))) goto fail2;
+    if ((rc = di_outfile_commit(&fo, &err))) goto fail;
   }
-  di_tprintf(stdout, "grid: %d a0 x %d K, e from %.10f to %.10f\n", na, nn, cell[0].e, cell[ncell - 1].e);
-  free(x); free(y); free(eK); free(wK); free(xN); free(fa); free(fn);
-  free(cell); free(a0); free(nk);
+  di_tprintf(stdout, "grid: %d a0 x %d K, e from %.10f to %.10f\n", na, nn, e[0], e[ncell - 1]);
+  free(e); free(eerr); free(nmodes); free(fit); free(a0); free(nk);
   return 0;
-fail2:
-  free(x); free(y); free(eK); free(wK); free(xN); free(fa); free(fn);
 fail:
-  free(cell); free(a0); free(nk);
+  free(e); free(eerr); free(nmodes); free(fit);
+fail0:
+  free(a0); free(nk);
   return cli_report("extrapolate", &err);
 }

@@ -2,7 +2,6 @@
 #include "continuum.h"
 
 #include <math.h>
-#include <omp.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -11,6 +10,8 @@
 #include "diskimpact/body.h"
 #include "diskimpact/impact.h"
 #include "diskimpact/integrate.h"
+#include "diskimpact/tasks.h"
+#include "diskimpact/units.h"
 
 int cont_default_thetas(double R, double *th)
 {
@@ -29,60 +30,73 @@ static int cmp_cost(const void *a, const void *b)
   return (x->R < y->R) - (x->R > y->R);
 }
 
+struct run_ctx {
+  int n, done;
+  void (*progress)(void *ctx, int done, int total);
+  void *ctx;
+};
+
+static void on_done(void *vp, int k, const struct di_sweep_row *row)
+{
+  struct run_ctx *r = vp;
+  r->done++;
+  if (r->progress) r->progress(r->ctx, r->done, r->n);
+}
+
+/* A finished task into its table row (contact time in R/c). */
+static void store(struct cont_task *x, const struct di_sweep_row *row, int npoints, const struct di_units *u, const struct di_scheme *sc)
+{
+  x->status = row->status;
+  if (!npoints) return;   /* the body was not built */
+  snprintf(x->integ, sizeof x->integ, "%s", sc->name);
+  x->npoints = npoints;
+  if (x->status) return;
+  x->e = row->res.e;
+  x->contact_time = row->res.contact_time / u->time;
+  x->energy_error = row->res.energy_error;
+  x->flips = row->res.defects;
+  x->flips_max = row->res.defects_max;
+  x->seconds = row->res.elapsed_s;
+}
+
 int cont_run(struct cont_task *t, int n, const char *scheme, double dt, double a0R, int threads,
              void (*progress)(void *ctx, int done, int total), void *ctx, struct di_error *err)
 {
   const struct di_scheme *sc = di_scheme_find(scheme);
   if (!sc) return DI_FAIL(err, DI_EINVAL, "unknown integrator %s", scheme);
-  struct cont_task **ord = malloc(sizeof *ord * (size_t)(n > 0 ? n : 1));
-  if (!ord) return DI_FAIL(err, DI_ENOMEM, "out of memory");
-  for (int k = 0; k < n; k++) ord[k] = &t[k];
-  qsort(ord, (size_t)n, sizeof *ord, cmp_cost);   /* largest first: the dynamic schedule balances */
-  if (threads > 0) omp_set_num_threads(threads);
-  int done = 0;
-  char msg[1024] = "";
-#pragma omp parallel for schedule(dynamic, 1)
+  const size_t m = (size_t)(n > 0 ? n : 1);
+  struct cont_task **ord = malloc(sizeof *ord * m);
+  int *order = malloc(sizeof(int) * m), *sizes = calloc(m, sizeof(int));
+  struct di_units *units = calloc(m, sizeof *units);
+  struct di_body_params *bp = calloc(m, sizeof *bp);
+  struct di_impact_opts *o = calloc(m, sizeof *o);
+  double *v = malloc(sizeof(double) * m);
+  struct di_sweep_row *rows = calloc(m, sizeof *rows);
+  int rc = DI_OK;
+  if (!ord || !order || !sizes || !units || !bp || !o || !v || !rows) { rc = DI_FAIL(err, DI_ENOMEM, "out of memory"); goto out; }
   for (int k = 0; k < n; k++) {
-    struct cont_task *x = ord[k];
-    struct di_body_params bp;
-    memset(&bp, 0, sizeof bp);
-    bp.model = &di_model_lattice;
-    bp.lattice = (struct di_lattice_params){ .radius = x->R, .theta = x->theta_deg * M_PI / 180.0, .a0 = a0R / x->R,
-                                             .wall = DI_WALL_ALL, .springs = x->springs };
-    struct di_error e2 = { 0 };
-    struct di_body *b = NULL;
-    x->status = di_body_create(&bp, &b, &e2);
-    if (!x->status) {
-      struct di_impact_opts o;
-      di_impact_opts_default(&o);
-      o.scheme = sc;
-      o.dt = dt;
-      o.v = x->v * b->c;
-      snprintf(x->integ, sizeof x->integ, "%s", sc->name);
-      struct di_impact_result r;
-      x->status = di_impact_run(b, &o, &r, &e2);
-      if (!x->status) {
-        x->e = r.e;
-        x->contact_time = r.contact_time / (b->radius / b->c);
-        x->energy_error = r.energy_error;
-        x->flips = r.defects;
-        x->flips_max = r.defects_max;
-        x->seconds = r.elapsed_s;
-      }
-      x->npoints = di_body_size(b);
-      di_body_free(b);
-    }
-#pragma omp critical(cont_progress)
-    {
-      done++;
-      if (x->status && !msg[0]) snprintf(msg, sizeof msg, "R = %g, theta = %g, v = %g: %s", x->R, x->theta_deg, x->v, e2.msg);
-      if (progress) progress(ctx, done, n);
-    }
+    ord[k] = &t[k];
+    bp[k].model = di_model_find("lattice");
+    bp[k].lattice = (struct di_lattice_params){ .radius = t[k].R, .theta = t[k].theta_deg * M_PI / 180.0, .a0 = a0R / t[k].R,
+                                                .wall = DI_WALL_ALL, .springs = t[k].springs };
+    di_impact_opts_default(&o[k]);
+    o[k].scheme = sc;
+    o[k].dt = dt;
+    v[k] = t[k].v;
   }
-  free(ord);
-  for (int k = 0; k < n; k++)
-    if (t[k].status) return DI_FAIL(err, t[k].status, "%s", msg);
-  return DI_OK;
+  qsort(ord, (size_t)n, sizeof *ord, cmp_cost);   /* largest first: the dynamic schedule balances */
+  for (int k = 0; k < n; k++) order[k] = (int)(ord[k] - t);
+  struct run_ctx rctx = { .n = n, .progress = progress, .ctx = ctx };
+  struct di_task_list tl = { .n = n, .body = bp, .impact = o, .v = v, .order = order, .threads = threads };
+  if ((rc = di_task_list_run(&tl, rows, sizes, units, on_done, &rctx, err))) goto out;
+  for (int k = 0; k < n; k++) store(&t[k], &rows[k], sizes[k], &units[k], sc);
+  for (int j = 0; j < n && !rc; j++) {   /* the first failure in the order run */
+    const struct cont_task *x = &t[order[j]];
+    if (x->status) rc = DI_FAIL(err, x->status, "R = %g, theta = %g, v = %g: %s", x->R, x->theta_deg, x->v, rows[order[j]].msg);
+  }
+out:
+  free(ord); free(order); free(sizes); free(units); free(bp); free(o); free(v); free(rows);
+  return rc;
 }
 
 int cont_fit(const struct cont_task *t, int n, int springs, double v, struct cont_fit *f, struct di_error *err)
@@ -228,77 +242,33 @@ int cont_modal(double v, const double *a0, int na, const int *K, int nk, double 
   memset(out, 0, sizeof *out);
   out->v = v;
   out->e_ref = NAN;
+  out->e_N = out->e_N_err = NAN;
+  if (na > DI_EXTRAP_MAX || nk > DI_EXTRAP_MAX) return DI_FAIL(err, DI_EINVAL, "grid too large");
   const int nc = na * nk;
   double *e = calloc((size_t)nc, sizeof *e);
-  int *nm = calloc((size_t)nc, sizeof *nm), *st = calloc((size_t)nc, sizeof *st);
-  if (!e || !nm || !st) { free(e); free(nm); free(st); return DI_FAIL(err, DI_ENOMEM, "out of memory"); }
-  const struct di_scheme *sym4 = di_scheme_find("sym4");
-  char msg[1024] = "";
-  if (threads > 0) omp_set_num_threads(threads);
-#pragma omp parallel for schedule(dynamic)
-  for (int k = 0; k < nc; k++) {
-    double a = a0[k % na];
-    int KK = K[k / na];
-    struct di_body_params bp;
-    memset(&bp, 0, sizeof bp);
-    bp.model = &di_model_modal;
-    bp.modal = (struct di_modal_params){ .nmax = KK, .kmax = KK, .sigma = sigma, .a0 = a };
-    struct di_error e2 = { 0 };
-    struct di_body *b = NULL;
-    st[k] = di_body_create(&bp, &b, &e2);
-    if (!st[k]) {
-      nm[k] = di_body_size(b);
-      struct di_impact_opts o;
-      di_impact_opts_default(&o);
-      o.scheme = sym4;
-      o.dt = dt0 * fmin(1.0, 500.0 / a);
-      o.v = v * b->c;
-      struct di_impact_result r;
-      st[k] = di_impact_run(b, &o, &r, &e2);
-      if (!st[k]) e[k] = r.e;
-      di_body_free(b);
-    }
-    if (st[k]) {
-#pragma omp critical(cont_modal_msg)
-      if (!msg[0]) snprintf(msg, sizeof msg, "model B, a0 = %g, K = %d: %s", a, KK, e2.msg);
-    }
+  int *nm = calloc((size_t)nc, sizeof *nm);
+  struct di_extrap_fit *f = calloc(1, sizeof *f);
+  struct di_extrap_grid g = { .v = v, .sigma = sigma, .dt0 = dt0, .a0 = a0, .na = na, .K = K, .nk = nk, .threads = threads };
+  int rc = !e || !nm || !f ? DI_FAIL(err, DI_ENOMEM, "out of memory") : di_extrap_grid_run(&g, e, NULL, nm, err);
+  if (rc && rc != DI_ENOMEM) {
+    char why[sizeof err->msg];
+    snprintf(why, sizeof why, "%s", err->msg);
+    rc = DI_FAIL(err, rc, "model B, %s", why);
   }
-  int rc = DI_OK;
-  for (int k = 0; k < nc && !rc; k++)
-    if (st[k]) rc = DI_FAIL(err, st[k], "%s", msg);
-  double x[64], y[64], eK[64], wK[64], xN[64];
-  int wok = 1;
-  if (!rc && (na > 64 || nk > 64)) rc = DI_FAIL(err, DI_EINVAL, "grid too large");
-  for (int j = 0; j < nk && !rc; j++) {
-    struct di_linfit fa;
-    for (int i = 0; i < na; i++) {
-      x[i] = 1.0 / a0[i];
-      y[i] = e[j * na + i];
-      if (K[j] == K_ref && fabs(a0[i] - a0_ref) < 1e-9) { out->e_ref = y[i]; out->n_ref = nm[j * na + i]; }
-    }
-    rc = di_linfit(x, y, NULL, (size_t)na, &fa, err);
-    eK[j] = fa.c0;
-    xN[j] = 1.0 / sqrt((double)nm[j * na]);
-    wK[j] = isfinite(fa.c0_err) && fa.c0_err > 0 ? 1.0 / (fa.c0_err * fa.c0_err) : 0.0;
-    if (!(wK[j] > 0)) wok = 0;
-  }
-  out->e_N = out->e_N_err = NAN;
-  for (int i = 0; i < na && !rc; i++)
-    if (fabs(a0[i] - a0_ref) < 1e-9) {
-      struct di_linfit fn;
-      for (int j = 0; j < nk; j++) { x[j] = 1.0 / sqrt((double)nm[j * na + i]); y[j] = e[j * na + i]; }
-      rc = di_linfit(x, y, NULL, (size_t)nk, &fn, err);
-      out->e_N = fn.c0;
-      out->e_N_err = fn.c0_err;
+  if (!rc) rc = di_extrap_grid_fit(&g, e, nm, f, err);
+  for (int k = 0; !rc && k < nc; k++)
+    if (K[k / na] == K_ref && fabs(a0[k % na] - a0_ref) < 1e-9) { out->e_ref = e[k]; out->n_ref = nm[k]; }
+  for (int i = 0; !rc && i < na; i++)
+    if (fabs(a0[i] - a0_ref) < 1e-9) {   /* N -> inf at a0 = a0_ref */
+      out->e_N = f->per_a0[i].c0;
+      out->e_N_err = f->per_a0[i].c0_err;
     }
   if (!rc) {
-    struct di_linfit fall;
-    rc = di_linfit(xN, eK, wok ? wK : NULL, (size_t)nk, &fall, err);
-    out->e_inf = fall.c0;
-    out->e_err = fall.c0_err;
+    out->e_inf = f->limit.c0;
+    out->e_err = f->limit.c0_err;
   }
   free(e);
   free(nm);
-  free(st);
+  free(f);
   return rc;
 }

@@ -8,6 +8,7 @@
 #include <stddef.h>
 
 #include "diskimpact/error.h"
+#include "diskimpact/sweep.h"
 
 struct di_linfit {
   size_t n;             /* points */
@@ -24,5 +25,38 @@ struct di_linfit {
  * c0_err is then scaled by sqrt(max(1, chisq/(n-2))) so that a bad fit is not hidden. */
 int di_linfit(const double *x, const double *y, const double *w, size_t n, struct di_linfit *f,
               struct di_error *err);
+
+/* ---- Model B's a0 x N grid (Gerl & Zippelius' two-step extrapolation) ----
+ * Cells k = j na + i (K[j] slowest, a0[i] fastest), one impact each at speed
+ * v (in c), sym4, dt = dt0 min(1, 500/a0), T = 0, run as a task list
+ * (tasks.h) on the sweep engine's queue. */
+#define DI_EXTRAP_MAX 64
+
+struct di_extrap_grid {
+  double v;                 /* impact speed, c */
+  double sigma;             /* Poisson's ratio */
+  double dt0;               /* time step at a0 <= 500 (R/c) */
+  const double *a0;         /* na wall stiffnesses, 1/R */
+  int na;
+  const int *K;             /* nk cutoffs: nmax = kmax = K */
+  int nk;
+  int threads;              /* OpenMP threads; 0 = default */
+  void (*progress)(void *ctx, int k, const struct di_sweep_row *row);   /* after each cell (serialised), or NULL */
+  void *ctx;
+};
+
+struct di_extrap_fit {
+  struct di_linfit per_K[DI_EXTRAP_MAX];   /* step 1: e against 1/(a0 R) at each K (unweighted) */
+  struct di_linfit limit;                  /* step 2: their c0 against 1/sqrt(N), weights 1/c0_err^2 when all finite */
+  struct di_linfit per_a0[DI_EXTRAP_MAX];  /* the other order: e against 1/sqrt(N) at each a0 (unweighted) */
+  struct di_linfit other;                  /* ... then their c0 against 1/(a0 R) (unweighted) */
+};
+
+/* Run the grid into e[na nk], energy_error[na nk] (may be NULL), n_modes[na nk].
+ * The first failed cell fails the call (its status, "a0 = .., K = ..: why"). */
+int di_extrap_grid_run(const struct di_extrap_grid *g, double *e, double *energy_error, int *n_modes, struct di_error *err);
+/* Both orders of the extrapolation from a computed grid (na, nk <= DI_EXTRAP_MAX, >= 2). */
+int di_extrap_grid_fit(const struct di_extrap_grid *g, const double *e, const int *n_modes, struct di_extrap_fit *f,
+                       struct di_error *err);
 
 #endif
