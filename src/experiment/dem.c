@@ -3,6 +3,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "diskimpact/units.h"
 #include "diskimpact/sweep.h"
 #include "diskimpact/dem.h"
 #include "diskimpact/theory.h"
@@ -71,6 +72,38 @@ void di_table_fit_rows(const struct di_table_row *rows, int nv, double c, struct
   free(v);
 }
 
+/* One speed's row from its orientations' tasks x[0..nor-1]: orientation means
+ * in README units (iu: the body's, units.h), then SI (u). */
+static void table_row(const struct di_table_spec *ts, const struct di_material_units *u, const struct di_units *iu,
+                      const struct di_sweep_row *xs, int nor, int i, struct di_table_row *r)
+{
+  memset(r, 0, sizeof *r);
+  r->v = ts->v[i];
+  r->v_c = ts->v[i] / u->c;
+  double se = 0, se2 = 0, st = 0, sf = 0, sh = 0, emax = 0;
+  for (int k = 0; k < nor; k++) {
+    const struct di_sweep_row *x = &xs[k];
+    if (x->status) { if (!r->status) r->status = x->status; continue; }
+    se += x->res.e;
+    se2 += x->res.e * x->res.e;
+    st += x->res.contact_time / iu->time;
+    sf += x->res.peak_force / iu->force;
+    sh += x->res.max_h / iu->length;
+    if (x->res.energy_error > emax) emax = x->res.energy_error;
+  }
+  if (r->status) {
+    r->e = r->e_std = r->contact_time = r->peak_force = r->max_compression = r->energy_error = NAN;
+    return;
+  }
+  r->e = se / nor;
+  r->e_std = nor > 1 ? sqrt(fmax(0.0, (se2 - se * se / nor) / (nor - 1))) : NAN;
+  r->contact_time = st / nor * u->time;
+  r->peak_force = sf / nor * u->force;
+  r->max_compression = sh / nor * u->length;
+  r->energy_error = emax;
+  r->resolved = 1.0 - r->e > 10.0 * emax;
+}
+
 int di_table_run(const struct di_table_spec *ts, struct di_table_row *rows, struct di_table_fit *fit,
                  struct di_error *err)
 {
@@ -112,41 +145,13 @@ int di_table_run(const struct di_table_spec *ts, struct di_table_row *rows, stru
   s.threads = ts->threads;
   if ((rc = di_sweep_bodies(&s, &bodies, err))) goto out;
   /* m/s -> c -> the model's internal units, the same two steps as `impact --v` */
-  for (int i = 0; i < ts->nv; i++) v[i] = (ts->v[i] / u.c) * bodies[0]->c;
+  for (int i = 0; i < ts->nv; i++) v[i] = (ts->v[i] / u.c) * di_body_units(bodies[0]).speed;
   const int nt = di_sweep_ntasks(&s);
   sr = calloc((size_t)nt, sizeof *sr);
   if (!sr) { rc = DI_FAIL(err, DI_ENOMEM, "out of memory for %d tasks", nt); goto out; }
   if ((rc = di_sweep_run(&s, bodies, sr, NULL, NULL, NULL, err))) goto out;
-  const struct di_body *b = bodies[0];
-  const double tu = b->radius / b->c, fu = b->mass * b->c * b->c / b->radius;
-  for (int i = 0; i < ts->nv; i++) {
-    struct di_table_row *r = &rows[i];
-    memset(r, 0, sizeof *r);
-    r->v = ts->v[i];
-    r->v_c = ts->v[i] / u.c;
-    double se = 0, se2 = 0, st = 0, sf = 0, sh = 0, emax = 0;
-    for (int k = 0; k < nor; k++) {
-      const struct di_sweep_row *x = &sr[i * nor + k];
-      if (x->status) { if (!r->status) r->status = x->status; continue; }
-      se += x->res.e;
-      se2 += x->res.e * x->res.e;
-      st += x->res.contact_time / tu;
-      sf += x->res.peak_force / fu;
-      sh += x->res.max_h / b->radius;
-      if (x->res.energy_error > emax) emax = x->res.energy_error;
-    }
-    if (r->status) {
-      r->e = r->e_std = r->contact_time = r->peak_force = r->max_compression = r->energy_error = NAN;
-      continue;
-    }
-    r->e = se / nor;
-    r->e_std = nor > 1 ? sqrt(fmax(0.0, (se2 - se * se / nor) / (nor - 1))) : NAN;
-    r->contact_time = st / nor * u.time;
-    r->peak_force = sf / nor * u.force;
-    r->max_compression = sh / nor * u.length;
-    r->energy_error = emax;
-    r->resolved = 1.0 - r->e > 10.0 * emax;
-  }
+  const struct di_units iu = di_body_units(bodies[0]);
+  for (int i = 0; i < ts->nv; i++) table_row(ts, &u, &iu, sr + (size_t)i * nor, nor, i, &rows[i]);
   di_table_fit_rows(rows, ts->nv, u.c, fit);
   rc = DI_OK;
 out:

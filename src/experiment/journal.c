@@ -173,6 +173,122 @@ static int lock(FILE *fp, const char *path, struct di_error *err)
   return DI_OK;   /* a file system without locks: go on unlocked */
 }
 
+/* A new journal: created, locked, its header written and synced. */
+static int journal_create(const char *path, const char *key, int nt, FILE **out, struct di_error *err)
+{
+  FILE *fp = fopen(path, "w+");
+  if (!fp) return DI_FAIL(err, DI_EIO, "--journal: cannot create '%s': %s", path, strerror(errno));
+  int rc = lock(fp, path, err);
+  if (rc) {
+    fclose(fp);
+    return rc;
+  }
+  write_header(fp, key, nt);
+  if (fflush(fp) || fsync(fileno(fp))) {
+    fclose(fp);
+    return DI_FAIL(err, DI_EIO, "--journal: cannot write '%s': %s", path, strerror(errno));
+  }
+  *out = fp;
+  return DI_OK;
+}
+
+/* The records after the header: valid ones mark their rows done and are kept
+ * (kept[], malloc'd lines); dropped ones are counted in rep and set *dirty. */
+static int read_records(FILE *fp, const char *key, const struct di_sweep_spec *s, struct di_sweep_row *rows,
+                        struct di_journal_report *rep, char ***keptp, int *nkeptp, int *dirty, struct di_error *err)
+{
+  char *line = NULL, **kept = NULL;
+  size_t cap = 0;
+  ssize_t n;
+  int nkept = 0, capk = 0, lineno = 1, rc = DI_OK;
+  while ((n = getline(&line, &cap, fp)) > 0) {
+    lineno++;
+    int torn = line[n - 1] != '\n';
+    if (!torn) line[n - 1] = '\0';
+    char *copy = torn ? NULL : strdup(line);
+    int k = -1;
+    struct di_sweep_row r;
+    const char *why = "torn (no end of line): written when the run was killed";
+    if (torn || !copy || parse_record(line, key, s, &k, &r, &why) != 0) {
+      free(copy);
+      *dirty = 1;
+      if (torn) rep->torn++;
+      else rep->corrupt++;
+      if (!rep->first_bad_line) {
+        rep->first_bad_line = lineno;
+        snprintf(rep->why, sizeof rep->why, "%s", why);
+      }
+      continue;
+    }
+    if (rows[k].done) {   /* a second record of one task: keep the first */
+      free(copy);
+      rep->duplicate++;
+      *dirty = 1;
+      continue;
+    }
+    rows[k] = r;
+    rep->resumed++;
+    if (nkept == capk) {
+      capk = capk ? 2 * capk : 256;
+      char **nk = realloc(kept, sizeof *nk * (size_t)capk);
+      if (!nk) { free(copy); rc = DI_FAIL(err, DI_ENOMEM, "out of memory reading the journal"); break; }
+      kept = nk;
+    }
+    kept[nkept++] = copy;
+  }
+  free(line);
+  *keptp = kept;
+  *nkeptp = nkept;
+  return rc;
+}
+
+/* An existing journal: locked, its header checked against this sweep, its
+ * valid records read (rows done), rewritten without the dropped lines. */
+static int journal_resume(FILE *fp, const char *path, const char *key, const char *header, const struct di_sweep_spec *s,
+                          struct di_sweep_row *rows, struct di_journal_report *rep, FILE **out, struct di_error *err)
+{
+  const int nt = di_sweep_ntasks(s);
+  int rc = lock(fp, path, err);
+  if (rc) {
+    fclose(fp);
+    return rc;
+  }
+  char *line = NULL;
+  size_t cap = 0;
+  ssize_t n = getline(&line, &cap, fp);
+  if (n <= 0 || line[n - 1] != '\n' || (line[n - 1] = '\0', strcmp(line, header) != 0)) {
+    int ours = n > 0 && strncmp(line, "# diskimpact-journal ", 21) == 0;
+    free(line);
+    fclose(fp);
+    if (!ours) return DI_FAIL(err, DI_EINVAL, "--journal: '%s' is empty or not a diskimpact journal; remove it or name another file", path);
+    return DI_FAIL(err, DI_EINVAL, "--journal: '%s' belongs to a different sweep (parameters, speeds, seed, parity or version differ); remove it or name another file", path);
+  }
+  free(line);
+  char **kept = NULL;
+  int nkept = 0, dirty = 0;
+  rc = read_records(fp, key, s, rows, rep, &kept, &nkept, &dirty, err);
+  if (!rc && dirty) {
+    fclose(fp);
+    fp = NULL;
+    rc = rewrite(path, key, nt, kept, nkept, err);
+    if (!rc && !(fp = fopen(path, "r+"))) rc = DI_FAIL(err, DI_EIO, "--journal: cannot reopen '%s': %s", path, strerror(errno));
+    if (!rc) rc = lock(fp, path, err);
+  }
+  for (int i = 0; i < nkept; i++) free(kept[i]);
+  free(kept);
+  if (rc) {
+    if (fp) fclose(fp);
+    for (int k = 0; k < nt; k++) rows[k].done = 0;
+    return rc;
+  }
+  if (fseek(fp, 0, SEEK_END) != 0) {
+    fclose(fp);
+    return DI_FAIL(err, DI_EIO, "--journal: cannot seek in '%s': %s", path, strerror(errno));
+  }
+  *out = fp;
+  return DI_OK;
+}
+
 int di_journal_open(const char *path, const struct di_sweep_spec *s, struct di_sweep_row *rows,
                     struct di_journal **out, struct di_journal_report *rep, struct di_error *err)
 {
@@ -186,92 +302,10 @@ int di_journal_open(const char *path, const struct di_sweep_spec *s, struct di_s
   int rc = di_output_check("--journal", path, 1, err);
   if (rc) return rc;
   FILE *fp = fopen(path, "r+");
-  if (!fp && errno == ENOENT) {
-    fp = fopen(path, "w+");
-    if (!fp) return DI_FAIL(err, DI_EIO, "--journal: cannot create '%s': %s", path, strerror(errno));
-    if ((rc = lock(fp, path, err))) {
-      fclose(fp);
-      return rc;
-    }
-    write_header(fp, key, nt);
-    if (fflush(fp) || fsync(fileno(fp))) {
-      fclose(fp);
-      return DI_FAIL(err, DI_EIO, "--journal: cannot write '%s': %s", path, strerror(errno));
-    }
-  } else if (!fp) {
-    return DI_FAIL(err, DI_EIO, "--journal: cannot open '%s': %s", path, strerror(errno));
-  } else {
-    if ((rc = lock(fp, path, err))) {
-      fclose(fp);
-      return rc;
-    }
-    char *line = NULL;
-    size_t cap = 0;
-    ssize_t n = getline(&line, &cap, fp);
-    if (n <= 0 || line[n - 1] != '\n' || (line[n - 1] = '\0', strcmp(line, header) != 0)) {
-      int ours = n > 0 && strncmp(line, "# diskimpact-journal ", 21) == 0;
-      free(line);
-      fclose(fp);
-      if (!ours) return DI_FAIL(err, DI_EINVAL, "--journal: '%s' is empty or not a diskimpact journal; remove it or name another file", path);
-      return DI_FAIL(err, DI_EINVAL, "--journal: '%s' belongs to a different sweep (parameters, speeds, seed, parity or version differ); remove it or name another file", path);
-    }
-    char **kept = NULL;
-    int nkept = 0, capk = 0, lineno = 1, dirty = 0;
-    while ((n = getline(&line, &cap, fp)) > 0) {
-      lineno++;
-      int torn = line[n - 1] != '\n';
-      if (!torn) line[n - 1] = '\0';
-      char *copy = torn ? NULL : strdup(line);
-      int k = -1;
-      struct di_sweep_row r;
-      const char *why = "torn (no end of line): written when the run was killed";
-      if (torn || !copy || parse_record(line, key, s, &k, &r, &why) != 0) {
-        free(copy);
-        dirty = 1;
-        if (torn) rep->torn++;
-        else rep->corrupt++;
-        if (!rep->first_bad_line) {
-          rep->first_bad_line = lineno;
-          snprintf(rep->why, sizeof rep->why, "%s", why);
-        }
-        continue;
-      }
-      if (rows[k].done) {   /* a second record of one task: keep the first */
-        free(copy);
-        rep->duplicate++;
-        dirty = 1;
-        continue;
-      }
-      rows[k] = r;
-      rep->resumed++;
-      if (nkept == capk) {
-        capk = capk ? 2 * capk : 256;
-        char **nk = realloc(kept, sizeof *nk * (size_t)capk);
-        if (!nk) { free(copy); rc = DI_FAIL(err, DI_ENOMEM, "out of memory reading the journal"); break; }
-        kept = nk;
-      }
-      kept[nkept++] = copy;
-    }
-    free(line);
-    if (!rc && dirty) {
-      fclose(fp);
-      fp = NULL;
-      rc = rewrite(path, key, nt, kept, nkept, err);
-      if (!rc && !(fp = fopen(path, "r+"))) rc = DI_FAIL(err, DI_EIO, "--journal: cannot reopen '%s': %s", path, strerror(errno));
-      if (!rc) rc = lock(fp, path, err);
-    }
-    for (int i = 0; i < nkept; i++) free(kept[i]);
-    free(kept);
-    if (rc) {
-      if (fp) fclose(fp);
-      for (int k = 0; k < nt; k++) rows[k].done = 0;
-      return rc;
-    }
-    if (fseek(fp, 0, SEEK_END) != 0) {
-      fclose(fp);
-      return DI_FAIL(err, DI_EIO, "--journal: cannot seek in '%s': %s", path, strerror(errno));
-    }
-  }
+  if (!fp && errno == ENOENT) rc = journal_create(path, key, nt, &fp, err);
+  else if (!fp) return DI_FAIL(err, DI_EIO, "--journal: cannot open '%s': %s", path, strerror(errno));
+  else rc = journal_resume(fp, path, key, header, s, rows, rep, &fp, err);
+  if (rc) return rc;
   struct di_journal *j = calloc(1, sizeof *j);
   if (!j || !(j->path = strdup(path))) {
     free(j);

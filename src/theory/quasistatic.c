@@ -96,21 +96,28 @@ static int locate_event(struct locate *L, double dt, double *dts)
   return st;
 }
 
-static int qs_run(int dim, double v, const struct di_qs_opts *o, struct di_qs_result *r,
-                  struct di_error *err)
+static int qs_check(int dim, double v, const struct di_qs_opts *o, const char *who, struct di_error *err)
 {
-  const char *who = dim == 2 ? "quasistatic" : "quasistatic3d";
   if (!(v > 0) || !isfinite(v)) return DI_FAIL(err, DI_EINVAL, "%s: impact speed must be > 0, got %g", who, v);
   if (dim == 2 && !(v < 1.0)) return DI_FAIL(err, DI_EINVAL, "%s: v = %g c is outside the quasi-static range 0 < v < 1", who, v);
   if (!(o->A >= 0) || !isfinite(o->A)) return DI_FAIL(err, DI_EINVAL, "%s: A must be >= 0, got %g", who, o->A);
   if (dim == 3 && !(o->k > 0)) return DI_FAIL(err, DI_EINVAL, "%s: k_h must be > 0, got %g", who, o->k);
+  return DI_OK;
+}
+
+static int qs_run(int dim, double v, const struct di_qs_opts *o, struct di_qs_result *r,
+                  struct di_error *err)
+{
+  const char *who = dim == 2 ? "quasistatic" : "quasistatic3d";
+  int rc = qs_check(dim, v, o, who, err);
+  if (rc) return rc;
   struct qs_par p = { dim, o->A, o->k, o->law };
   gsl_odeiv2_system sys = { qs_rhs, NULL, 2, &p };
   gsl_odeiv2_step *step = gsl_odeiv2_step_alloc(gsl_odeiv2_step_rk8pd, 2);
   gsl_odeiv2_step *lstep = gsl_odeiv2_step_alloc(gsl_odeiv2_step_rk8pd, 2);
   gsl_odeiv2_control *ctl = gsl_odeiv2_control_standard_new(o->epsabs, o->epsrel, 1.0, 0.0);
   gsl_odeiv2_evolve *ev = gsl_odeiv2_evolve_alloc(2);
-  int rc = DI_OK;
+  rc = DI_OK;
   if (!step || !lstep || !ctl || !ev) {
     rc = DI_FAIL(err, DI_ENOMEM, "%s: out of memory", who);
     goto out;
