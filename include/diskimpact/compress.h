@@ -12,7 +12,8 @@
  *    stiffness is k = a0 M g and omega_rigid = sqrt(a0 g) (exact for a0 -> 0);
  *  - in series with the quasi-static 2D Hertz compliance dh/dF at F = M g
  *    (theory.h, C = 1 + sigma): 1/k = 1/(a0 M g) + dh/dF.
- * All quantities in the model's internal units unless the name says otherwise. */
+ * All quantities in the model's internal units unless the name says otherwise. 
+ * README units through di_body_units (units.h). */
 #ifndef DISKIMPACT_COMPRESS_H
 #define DISKIMPACT_COMPRESS_H
 

@@ -11,7 +11,9 @@
  * are the same at every v (common random numbers): each sample has its own
  * threshold, and the bracket closes on the frac-quantile of those thresholds.
  * The criterion need not be monotone in v: the result is a bracket [v_lo, v_hi]
- * with the criterion false at v_lo and true at v_hi, v_cr = its midpoint. */
+ * with the criterion false at v_lo and true at v_hi, v_cr = its midpoint.  *
+ * Units: the model's internal units (model.h) throughout, like every
+ * experiment API; README units through di_body_units (units.h). */
 #ifndef DISKIMPACT_CRITICAL_H
 #define DISKIMPACT_CRITICAL_H
 

@@ -1,7 +1,9 @@
 /* diskimpact/extrapolate.h — linear extrapolation of e to a0 -> inf and N -> inf
  * (Gerl & Zippelius 1999: finite-a0 corrections are O(1/(a0 R)), mode-truncation
  * corrections O(1/sqrt(N))), by least squares y = c0 + c1 x, so that the
- * extrapolated value is c0 (x -> 0) with standard error sqrt(cov00). */
+ * extrapolated value is c0 (x -> 0) with standard error sqrt(cov00). 
+ * Units: the grid (di_extrap_grid) speaks README units (v in c, a0 in 1/R,
+ * dt in R/c), which for model B are its internal units (R = M = c = 1). */
 #ifndef DISKIMPACT_EXTRAPOLATE_H
 #define DISKIMPACT_EXTRAPOLATE_H
 

@@ -2,7 +2,10 @@
  * (the paper's Fig. 3), with the 2D Hertz curve and the quasi-static curve.
  *
  * Every quantity here is in README units (lengths in R, times in R/c, forces in
- * M c^2/R, energies in M c^2), whatever the model's internal units.
+ * M c^2/R, energies in M c^2), whatever the model's internal units:
+ * the records are divided by the factors of di_body_units (units.h), the one
+ * conversion place; the exception among the experiment APIs, which otherwise
+ * speak internal units (res below is internal).
  *
  * Two deformations are recorded at every step (docs/theory.md):
  *  - h_own: the disk's own compression, (rest distance COM - lowest rim

@@ -5,7 +5,8 @@
  * undeformed disk at the rigid-disk equilibrium.  At rest the wall force equals M g and
  *   h = (rest distance COM - lowest rim point) - (y_com - y_min),
  * the approach of the centre of mass to the contact with the wall's give removed (the
- * definition of hysteresis.h's h_own).  Internal units of the model. */
+ * definition of hysteresis.h's h_own).  Internal units of the model. 
+ * README units through di_body_units (units.h). */
 #ifndef DISKIMPACT_STATIC_H
 #define DISKIMPACT_STATIC_H
 

@@ -1,7 +1,9 @@
 /* diskimpact/sweep.h — a sweep: velocities x orientations x samples, as a
  * flat list of independent tasks.  Task k's random stream is (seed, k) and
  * every task writes only its own row, so the table is bitwise identical for
- * any thread count (and, through di_sweep_run_tasks, any rank layout). */
+ * any thread count (and, through di_sweep_run_tasks, any rank layout).  *
+ * Units: the model's internal units (model.h) throughout, like every
+ * experiment API; README units through di_body_units (units.h). */
 #ifndef DISKIMPACT_SWEEP_H
 #define DISKIMPACT_SWEEP_H
 

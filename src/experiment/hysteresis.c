@@ -2,6 +2,7 @@
  * the impact observer, loop areas, turning point against eq. (hertz), and the
  * quasi-static curve of eq. (2d-quasi). Conventions: diskimpact/hysteresis.h. */
 #include "diskimpact/hysteresis.h"
+#include "diskimpact/units.h"
 
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_odeiv2.h>
@@ -59,8 +60,8 @@ int di_hysteresis_run(const struct di_body *b, const struct di_impact_opts *o, c
                       struct di_hysteresis *hy, struct di_error *err)
 {
   memset(hy, 0, sizeof *hy);
-  struct rec r = { .hy = hy, .lu = b->radius, .tu = b->radius / b->c, .c = b->c };
-  r.fu = b->mass * b->c * b->c / b->radius;
+  const struct di_units u = di_body_units(b);   /* the one conversion to README units */
+  struct rec r = { .hy = hy, .lu = u.length, .tu = u.time, .fu = u.force, .c = u.speed };
   struct di_impact_opts oo = *o;
   oo.observe = observe;
   oo.observe_ctx = &r;
@@ -75,7 +76,7 @@ int di_hysteresis_run(const struct di_body *b, const struct di_impact_opts *o, c
     di_hysteresis_free(hy);
     return DI_FAIL(err, DI_ENUMERIC, "hysteresis: only %zu steps recorded", hy->n);
   }
-  hy->v = hy->res.v_in / b->c;
+  hy->v = hy->res.v_in / u.speed;
   hy->e = hy->res.e;
   hy->loss = 0.5 * (1.0 - hy->e * hy->e) * hy->v * hy->v;  /* M = 1 */
 

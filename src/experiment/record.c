@@ -2,6 +2,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "diskimpact/units.h"
 #include "diskimpact/record.h"
 
 #define NCOL 7
@@ -62,11 +63,12 @@ int di_record_create(const struct di_body *b, int stride, struct di_record **out
     di_record_free(r);
     return DI_FAIL(err, DI_ENOMEM, "out of memory for a record of %zu coordinates", b->n);
   }
-  r->tu = b->radius / b->c;
-  r->lu = b->radius;
-  r->vu = b->c;
-  r->eu = b->mass * b->c * b->c;
-  r->fu = r->eu / b->radius;
+  const struct di_units u = di_body_units(b);   /* README units (units.h) */
+  r->tu = u.time;
+  r->lu = u.length;
+  r->vu = u.speed;
+  r->eu = u.energy;
+  r->fu = u.force;
   *out = r;
   return DI_OK;
 }
