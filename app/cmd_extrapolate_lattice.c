@@ -11,7 +11,7 @@
 
 #include "cli.h"
 #include "commands.h"
-#include "continuum.h"
+#include "diskimpact/continuum.h"
 #include "diskimpact/table.h"
 #include "diskimpact/io.h"
 #include "diskimpact/lattice.h"
@@ -59,36 +59,36 @@ int cmd_extrapolate_lattice(int argc, char **argv)
     cli_bad(&c, "%s", err.msg);
   if (!c.rc && out && di_output_check("--out", out, 0, &err)) cli_bad(&c, "%s", err.msg);
   if (!c.rc && !tin && nR < 2) cli_bad(&c, "--radius needs at least 2 radii (3 or more for an error and the exponent)");
-  if (!c.rc && !tin && nR > CONT_MAXR) cli_bad(&c, "--radius: at most %d radii", CONT_MAXR);
+  if (!c.rc && !tin && nR > DI_CONT_MAXR) cli_bad(&c, "--radius: at most %d radii", DI_CONT_MAXR);
   if (!c.rc && tin && (cli_has(&c, "radius") || cli_has(&c, "theta") || cli_has(&c, "integrator") || cli_has(&c, "dt")))
     cli_bad(&c, "--tasks refits a saved table: --radius/--theta/--integrator/--dt do not apply");
   if (c.rc) {
     free(R); free(v); free(th);
     return cli_fail(&c);
   }
-  struct cont_task *t = NULL;
+  struct di_cont_task *t = NULL;
   int nt = 0;
   if (tin) {
-    if ((rc = cont_read_tasks(tin, &t, &nt, &err))) goto fail;
+    if ((rc = di_cont_read_tasks(tin, &t, &nt, &err))) goto fail;
   } else {
     t = calloc((size_t)nR * 6 * (size_t)nv * 2 + (size_t)nR * (size_t)nth * nv * 2 + 1, sizeof *t);
     if (!t) { rc = DI_FAIL(&err, DI_ENOMEM, "out of memory"); goto fail; }
     for (int law = law0; law <= law1; law++)
       for (int i = 0; i < nR; i++) {
         double tt[6];
-        int n = nth ? nth : cont_default_thetas(R[i], tt);
+        int n = nth ? nth : di_cont_default_thetas(R[i], tt);
         for (int k = 0; k < n; k++)
           for (int j = 0; j < nv; j++)
-            t[nt++] = (struct cont_task){ .R = R[i], .theta_deg = nth ? th[k] : tt[k], .v = v[j], .springs = law };
+            t[nt++] = (struct di_cont_task){ .R = R[i], .theta_deg = nth ? th[k] : tt[k], .v = v[j], .springs = law };
       }
-    if ((rc = cont_run(t, nt, integ, dt, a0R, threads, NULL, NULL, &err))) goto fail;
+    if ((rc = di_cont_run(t, nt, integ, dt, a0R, threads, NULL, NULL, &err))) goto fail;
   }
   FILE *fps[2] = { stdout, NULL };
   struct di_outfile fo = { 0 };
   if (out) {
     if ((rc = di_outfile_open(&fo, out, &err))) goto fail;
     fps[1] = fo.fp;
-    cont_write_tasks_header(fo.fp, argc, argv);
+    di_cont_write_tasks_header(fo.fp, argc, argv);
     fprintf(fo.fp, "# model lattice (model A), a0 R = %.17g (a0 = a0R/R per d0), integrator %s, dt %.17g d0/c, T = 0, wall on all points%s%s\n",
             a0R, tin ? "(from the table)" : integ, dt, tin ? "; refit of " : "", tin ? tin : "");
     fprintf(fo.fp, "# fit per (springs, v): orientation mean e(R), weights 1/sem^2 (one orientation: the sem of the nearest "
@@ -97,9 +97,9 @@ int cmd_extrapolate_lattice(int argc, char **argv)
   }
   for (int law = law0; law <= law1; law++)
     for (int j = 0; j < nv; j++) {
-      struct cont_fit f;
+      struct di_cont_fit f;
       struct di_error e2 = { 0 };
-      if (cont_fit(t, nt, law, v[j], &f, &e2)) {
+      if (di_cont_fit(t, nt, law, v[j], &f, &e2)) {
         for (int q = 0; q < 2; q++)
           if (fps[q]) fprintf(fps[q], "%s%s v %g: no fit (%s)\n", q ? "# " : "", law ? "linear" : "nonlinear", v[j], e2.msg);
         continue;
@@ -117,7 +117,7 @@ int cmd_extrapolate_lattice(int argc, char **argv)
       }
     }
   if (out) {
-    for (int k = 0; k < nt; k++) cont_write_task(fo.fp, &t[k]);
+    for (int k = 0; k < nt; k++) di_cont_write_task(fo.fp, &t[k]);
     if ((rc = di_outfile_commit(&fo, &err))) goto fail;
   }
   free(t); free(R); free(v); free(th);

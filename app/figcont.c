@@ -15,7 +15,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "continuum.h"
+#include "diskimpact/continuum.h"
 #include "reproduce.h"
 #include "diskimpact/table.h"
 
@@ -41,35 +41,35 @@ int figcont_run(struct repro_ctx *rc, const struct repro_figure *f, struct di_er
   const double a0R = 500.0, dt = 5e-3, a0ref = 500.0;
   const char *tin = getenv("DI_CONTINUUM_TASKS");
   if (tin && !*tin) tin = NULL;
-  struct cont_task *t = NULL;
+  struct di_cont_task *t = NULL;
   int nt = 0, r = DI_OK;
   struct di_outfile fo = { 0 }, ft = { 0 };
-  struct cont_fit *fa = calloc((size_t)2 * nv, sizeof *fa);
-  struct cont_modal *mb = calloc((size_t)nv, sizeof *mb);
+  struct di_cont_fit *fa = calloc((size_t)2 * nv, sizeof *fa);
+  struct di_cont_modal *mb = calloc((size_t)nv, sizeof *mb);
   if (!fa || !mb) { r = DI_FAIL(err, DI_ENOMEM, "out of memory"); goto out; }
   struct cprog pr = { rc, 0, 0 };
   if (tin) {
-    if ((r = cont_read_tasks(tin, &t, &nt, err))) goto out;
+    if ((r = di_cont_read_tasks(tin, &t, &nt, err))) goto out;
   } else {
     t = calloc((size_t)2 * nR * 6 * nv, sizeof *t);
     if (!t) { r = DI_FAIL(err, DI_ENOMEM, "out of memory"); goto out; }
     for (int law = 0; law < 2; law++)
       for (int i = 0; i < nR; i++) {
         double th[6];
-        int n = cont_default_thetas(R[i], th);
+        int n = di_cont_default_thetas(R[i], th);
         if (q && R[i] <= 20) n = 2, th[1] = 17.5;   /* quick: 2 orientations at R = 20, 1 at 40 */
         if (q && R[i] > 20) n = 1;
         for (int k = 0; k < n; k++)
-          for (int j = 0; j < nv; j++) t[nt++] = (struct cont_task){ .R = R[i], .theta_deg = th[k], .v = v[j], .springs = law };
+          for (int j = 0; j < nv; j++) t[nt++] = (struct di_cont_task){ .R = R[i], .theta_deg = th[k], .v = v[j], .springs = law };
       }
     pr.total = nt + nv;
-    if ((r = cont_run(t, nt, "sym4", dt, a0R, rc->threads, on_prog, &pr, err))) goto out;
+    if ((r = di_cont_run(t, nt, "sym4", dt, a0R, rc->threads, on_prog, &pr, err))) goto out;
     for (int k = 0; k < nt; k++) t[k].seconds = 0.0;   /* wall time is not reproducible: kept out of the figure's files */
   }
   for (int j = 0; j < nv; j++) {
     for (int law = 0; law < 2; law++)
-      if ((r = cont_fit(t, nt, law, v[j], &fa[2 * j + law], err))) goto out;
-    if ((r = cont_modal(v[j], a0, na, K, nk, 1.0 / 3.0, 5e-3, Kref, a0ref, rc->threads, &mb[j], err))) goto out;
+      if ((r = di_cont_fit(t, nt, law, v[j], &fa[2 * j + law], err))) goto out;
+    if ((r = di_cont_modal(v[j], a0, na, K, nk, 1.0 / 3.0, 5e-3, Kref, a0ref, rc->threads, &mb[j], err))) goto out;
     pr.off = nt;
     if (pr.total) repro_progress(rc, nt + j + 1, pr.total);
   }
@@ -93,8 +93,8 @@ int figcont_run(struct repro_ctx *rc, const struct repro_figure *f, struct di_er
   fprintf(fp, "; a0 -> inf linear in 1/(a0 R) at each K, then N -> inf linear in 1/sqrt(N) (weighted); ref = K %d, a0 R %g; seed 1 (unused, T = 0)\n",
           Kref, a0ref);
   for (int j = 0; j < nv; j++) {
-    const struct cont_fit *n = &fa[2 * j], *l = &fa[2 * j + 1];
-    const struct cont_modal *b = &mb[j];
+    const struct di_cont_fit *n = &fa[2 * j], *l = &fa[2 * j + 1];
+    const struct di_cont_modal *b = &mb[j];
     di_tprintf(fp, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n",
             v[j], n->mean[0], n->mean[n->nR - 1], n->e_inf, n->e_err, n->p_best, n->flips[0], l->mean[0], l->mean[l->nR - 1], l->e_inf,
             l->e_err, l->p_best, b->e_ref, b->n_ref, b->e_inf, b->e_err, n->mean[0] - l->mean[0], l->mean[0] - l->e_inf,
@@ -110,10 +110,10 @@ int figcont_run(struct repro_ctx *rc, const struct repro_figure *f, struct di_er
     r = di_outfile_open(&ft, path, err);
     free(path);
     if (r) goto out;
-    cont_write_tasks_header(ft.fp, rc->argc, rc->argv);
+    di_cont_write_tasks_header(ft.fp, rc->argc, rc->argv);
     fprintf(ft.fp, "# reproduce continuum: every model-A impact (a0 = %g/R, sym4 dt %g)%s\n", a0R, dt,
             tin ? " as read from DI_CONTINUUM_TASKS" : "; seconds = 0 (wall time is not reproducible)");
-    for (int k = 0; k < nt; k++) cont_write_task(ft.fp, &t[k]);
+    for (int k = 0; k < nt; k++) di_cont_write_task(ft.fp, &t[k]);
     if ((r = di_outfile_commit(&ft, err))) goto out;
   }
 
@@ -129,8 +129,8 @@ int figcont_run(struct repro_ctx *rc, const struct repro_figure *f, struct di_er
              "discrete (lin, R=20) | A lin inf - B N | trunc. B | total A20nl - Bref |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   double maxc = 0, maxn = 0;
   for (int j = 0; j < nv; j++) {
-    const struct cont_fit *n = &fa[2 * j], *l = &fa[2 * j + 1];
-    const struct cont_modal *b = &mb[j];
+    const struct di_cont_fit *n = &fa[2 * j], *l = &fa[2 * j + 1];
+    const struct di_cont_modal *b = &mb[j];
     fprintf(P, "| %g | %.5f%s | %.5f ± %.5f (%.2f) | %.5f | %.5f ± %.5f (%.2f) | %.5f | %.5f ± %.5f | %.5f ± %.5f | %+.5f | %+.5f | %+.5f | %+.5f | %+.5f |\n",
             v[j], n->mean[0], n->flips[0] ? " (plastic)" : "", n->e_inf, n->e_err, n->p_best, l->mean[0], l->e_inf, l->e_err, l->p_best,
             b->e_ref, b->e_N, b->e_N_err, b->e_inf, b->e_err, n->mean[0] - l->mean[0], l->mean[0] - l->e_inf, l->e_inf - b->e_N,

@@ -24,6 +24,7 @@
 #include "diskimpact/hysteresis.h"
 #include "diskimpact/critical.h"
 #include "diskimpact/extrapolate.h"
+#include "diskimpact/continuum.h"
 #include "diskimpact/spectrum.h"
 #include "diskimpact/theory.h"
 #include "diskimpact/contact.h"

@@ -1,5 +1,5 @@
 /* Continuum limits of model A (radius, both spring laws) and model B (N, a0): continuum.h. */
-#include "continuum.h"
+#include "diskimpact/continuum.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -13,7 +13,7 @@
 #include "diskimpact/tasks.h"
 #include "diskimpact/units.h"
 
-int cont_default_thetas(double R, double *th)
+int di_cont_default_thetas(double R, double *th)
 {
   static const double all[6] = { 2.5, 7.5, 12.5, 17.5, 22.5, 27.5 };
   static const double three[3] = { 2.5, 12.5, 22.5 }, two[2] = { 2.5, 17.5 };
@@ -26,7 +26,7 @@ int cont_default_thetas(double R, double *th)
 
 static int cmp_cost(const void *a, const void *b)
 {
-  const struct cont_task *x = *(const struct cont_task *const *)a, *y = *(const struct cont_task *const *)b;
+  const struct di_cont_task *x = *(const struct di_cont_task *const *)a, *y = *(const struct di_cont_task *const *)b;
   return (x->R < y->R) - (x->R > y->R);
 }
 
@@ -44,7 +44,7 @@ static void on_done(void *vp, int k, const struct di_sweep_row *row)
 }
 
 /* A finished task into its table row (contact time in R/c). */
-static void store(struct cont_task *x, const struct di_sweep_row *row, int npoints, const struct di_units *u, const struct di_scheme *sc)
+static void store(struct di_cont_task *x, const struct di_sweep_row *row, int npoints, const struct di_units *u, const struct di_scheme *sc)
 {
   x->status = row->status;
   if (!npoints) return;   /* the body was not built */
@@ -59,13 +59,13 @@ static void store(struct cont_task *x, const struct di_sweep_row *row, int npoin
   x->seconds = row->res.elapsed_s;
 }
 
-int cont_run(struct cont_task *t, int n, const char *scheme, double dt, double a0R, int threads,
+int di_cont_run(struct di_cont_task *t, int n, const char *scheme, double dt, double a0R, int threads,
              void (*progress)(void *ctx, int done, int total), void *ctx, struct di_error *err)
 {
   const struct di_scheme *sc = di_scheme_find(scheme);
   if (!sc) return DI_FAIL(err, DI_EINVAL, "unknown integrator %s", scheme);
   const size_t m = (size_t)(n > 0 ? n : 1);
-  struct cont_task **ord = malloc(sizeof *ord * m);
+  struct di_cont_task **ord = malloc(sizeof *ord * m);
   int *order = malloc(sizeof(int) * m), *sizes = calloc(m, sizeof(int));
   struct di_units *units = calloc(m, sizeof *units);
   struct di_body_params *bp = calloc(m, sizeof *bp);
@@ -91,7 +91,7 @@ int cont_run(struct cont_task *t, int n, const char *scheme, double dt, double a
   if ((rc = di_task_list_run(&tl, rows, sizes, units, on_done, &rctx, err))) goto out;
   for (int k = 0; k < n; k++) store(&t[k], &rows[k], sizes[k], &units[k], sc);
   for (int j = 0; j < n && !rc; j++) {   /* the first failure in the order run */
-    const struct cont_task *x = &t[order[j]];
+    const struct di_cont_task *x = &t[order[j]];
     if (x->status) rc = DI_FAIL(err, x->status, "R = %g, theta = %g, v = %g: %s", x->R, x->theta_deg, x->v, rows[order[j]].msg);
   }
 out:
@@ -99,7 +99,7 @@ out:
   return rc;
 }
 
-int cont_fit(const struct cont_task *t, int n, int springs, double v, struct cont_fit *f, struct di_error *err)
+int di_cont_fit(const struct di_cont_task *t, int n, int springs, double v, struct di_cont_fit *f, struct di_error *err)
 {
   memset(f, 0, sizeof *f);
   f->springs = springs;
@@ -109,7 +109,7 @@ int cont_fit(const struct cont_task *t, int n, int springs, double v, struct con
     int i = 0;
     while (i < f->nR && fabs(f->R[i] - t[k].R) > 1e-9) i++;
     if (i == f->nR) {
-      if (f->nR == CONT_MAXR) return DI_FAIL(err, DI_EINVAL, "more than %d radii", CONT_MAXR);
+      if (f->nR == DI_CONT_MAXR) return DI_FAIL(err, DI_EINVAL, "more than %d radii", DI_CONT_MAXR);
       f->R[f->nR++] = t[k].R;
     }
     f->n[i]++;
@@ -149,7 +149,7 @@ int cont_fit(const struct cont_task *t, int n, int springs, double v, struct con
       f->sem[i] = f->sd[ref] * f->R[ref] / f->R[i] / sqrt((double)f->n[i]);
       f->sem_scaled[i] = 1;
     }
-  double x[CONT_MAXR], w[CONT_MAXR];
+  double x[DI_CONT_MAXR], w[DI_CONT_MAXR];
   for (int i = 0; i < f->nR; i++) {
     x[i] = 1.0 / f->R[i];
     w[i] = weighted ? 1.0 / (f->sem[i] * f->sem[i]) : 1.0;
@@ -178,31 +178,31 @@ int cont_fit(const struct cont_task *t, int n, int springs, double v, struct con
   return DI_OK;
 }
 
-void cont_write_tasks_header(FILE *fp, int argc, char **argv)
+void di_cont_write_tasks_header(FILE *fp, int argc, char **argv)
 {
   di_table_begin(fp, "R,theta_deg,v,springs,integrator,e,contact_time,flips,flips_max,energy_error,n_points,seconds", argc, argv);
 }
 
-void cont_write_task(FILE *fp, const struct cont_task *t)
+void di_cont_write_task(FILE *fp, const struct di_cont_task *t)
 {
   di_tprintf(fp, "%.17g,%.17g,%.17g,%s,%s,%.17g,%.17g,%d,%d,%.17g,%d,%.3f\n", t->R, t->theta_deg, t->v,
           t->springs ? "linear" : "nonlinear", t->integ[0] ? t->integ : "sym4", t->e, t->contact_time, t->flips, t->flips_max, t->energy_error, t->npoints,
           t->seconds);
 }
 
-int cont_read_tasks(const char *path, struct cont_task **out, int *nout, struct di_error *err)
+int di_cont_read_tasks(const char *path, struct di_cont_task **out, int *nout, struct di_error *err)
 {
   *out = NULL;
   *nout = 0;
   FILE *fp = fopen(path, "r");
   if (!fp) return DI_FAIL(err, DI_EIO, "--tasks: cannot open %s", path);
   int cap = 64, n = 0, line = 0;
-  struct cont_task *t = malloc(sizeof *t * (size_t)cap);
+  struct di_cont_task *t = malloc(sizeof *t * (size_t)cap);
   char buf[1024];
   while (t && fgets(buf, sizeof buf, fp)) {
     line++;
     if (buf[0] == '#' || buf[0] == 'R' || buf[0] == '\n') continue;
-    struct cont_task x;
+    struct di_cont_task x;
     memset(&x, 0, sizeof x);
     char spr[32], integ[32];
     if (sscanf(buf, "%lf,%lf,%lf,%31[^,],%31[^,],%lf,%lf,%d,%d,%lf,%d,%lf", &x.R, &x.theta_deg, &x.v, spr, integ, &x.e,
@@ -223,7 +223,7 @@ int cont_read_tasks(const char *path, struct cont_task **out, int *nout, struct 
     }
     x.status = isfinite(x.e) ? 0 : DI_ENUMERIC;
     if (n == cap) {
-      struct cont_task *nt = realloc(t, sizeof *t * (size_t)(cap *= 2));
+      struct di_cont_task *nt = realloc(t, sizeof *t * (size_t)(cap *= 2));
       if (!nt) { free(t); t = NULL; break; }
       t = nt;
     }
@@ -236,8 +236,8 @@ int cont_read_tasks(const char *path, struct cont_task **out, int *nout, struct 
   return DI_OK;
 }
 
-int cont_modal(double v, const double *a0, int na, const int *K, int nk, double sigma, double dt0, int K_ref,
-               double a0_ref, int threads, struct cont_modal *out, struct di_error *err)
+int di_cont_modal(double v, const double *a0, int na, const int *K, int nk, double sigma, double dt0, int K_ref,
+               double a0_ref, int threads, struct di_cont_modal *out, struct di_error *err)
 {
   memset(out, 0, sizeof *out);
   out->v = v;
