@@ -14,6 +14,7 @@
 #include "diskimpact/lattice.h"
 #include "diskimpact/table.h"
 #include "diskimpact/theory.h"
+#include "diskimpact/units.h"
 #include "reproduce.h"
 
 #define F11_V 0.22
@@ -38,16 +39,7 @@ static void finish(void *ctx, const struct di_body *b, const struct di_state *s)
   f->x = malloc(sizeof(double) * (size_t)N);
   f->y = malloc(sizeof(double) * (size_t)N);
   if (!f->ok || !f->x || !f->y) { f->ok = 0; return; }
-  double mx = 0, my = 0;
-  for (int k = 0; k < N; k++) { mx += s->q[k]; my += s->q[N + k]; }
-  mx /= N;
-  my /= N;
-  const double cp = cos(f->res.rot), sp = sin(f->res.rot);
-  for (int k = 0; k < N; k++) {
-    double x = s->q[k] - mx, y = s->q[N + k] - my;
-    f->x[k] = cp * x + sp * y;
-    f->y[k] = -sp * x + cp * y;
-  }
+  di_lattice_unrotate(L, s->q, f->res.rot, NULL, NULL, f->x, f->y);
 }
 
 static int one(const struct di_body *b, double v, double T, struct fin11 *f, struct di_impact_result *res, struct di_error *err)
@@ -56,7 +48,7 @@ static int one(const struct di_body *b, double v, double T, struct fin11 *f, str
   di_impact_opts_default(&o);
   o.scheme = di_scheme_find("sym4");
   o.dt = o.scheme->dt_default;
-  o.v = v * b->c;
+  o.v = v * di_body_units(b).speed;
   o.temperature = T;
   o.seed = 1;
   o.task = 0;
@@ -72,7 +64,7 @@ int fig11_run(struct repro_ctx *rc, const struct repro_figure *f, struct di_erro
 {
   struct di_body_params bp;
   memset(&bp, 0, sizeof bp);
-  bp.model = &di_model_lattice;
+  bp.model = di_model_find("lattice");
   bp.lattice = (struct di_lattice_params){ .radius = 20.0, .a0 = 100.0, .wall = DI_WALL_ALL, .disorder_seed = 1 };
   struct di_body *b = NULL;
   struct fin11 fT, f0, fe;
@@ -106,7 +98,7 @@ int fig11_run(struct repro_ctx *rc, const struct repro_figure *f, struct di_erro
   s.samples = samples;
   s.nv = nv;
   if ((r = di_sweep_bodies(&s, &bs, err))) goto out;
-  for (int i = 0; i < nv; i++) vi[i] = v[i] * bs[0]->c;
+  for (int i = 0; i < nv; i++) vi[i] = v[i] * di_body_units(bs[0]).speed;
   s.v = vi;
   rows = calloc((size_t)di_sweep_ntasks(&s), sizeof *rows);
   if (!rows) { r = DI_FAIL(err, DI_ENOMEM, "out of memory"); goto out; }

@@ -40,6 +40,11 @@ const char *di_hertz_name(const struct di_hertz *hz);
 double di_hertz_leff(const struct di_hertz *hz, double h);
 /* h(F) of eq. (hertz); F per unit length (M c^2/R), h in R; 0 for F <= 0. */
 double di_hertz_h(const struct di_hertz *hz, double F);
+/* Small-oscillation period of a disk resting on the exponential wall under a
+ * field g: the rigid disk on the wall (stiffness a0 M g) in series with the
+ * quasi-static 2D Hertz compliance at F = M g (default law). README units:
+ * a0_R = a0 R, g_R = g R/c^2; the period in R/c (compress, Fig. 4). */
+double di_hertz_period_series(double a0_R, double g_R);
 /* h(F) has its maximum at F_max = pi Y u*, u* = K R e^{-(1+C)}, with h_max = u*
  * (dh/dF = 0 there). F(h) is single-valued only on [0, h_max]. */
 void di_hertz_max(const struct di_hertz *hz, double *F_max, double *h_max);
@@ -174,5 +179,14 @@ double di_plastic_prefactor_2d(double p_d, double R, double Y, double M);
 /* Least squares ln e = ln C - alpha ln v (gsl_fit_linear); alpha_err from the scatter. n >= 3. */
 int di_fit_power(const double *v, const double *e, size_t n, double *alpha, double *alpha_err,
                  double *prefactor, struct di_error *err);
+
+/* Quasi-static curve: eq. (2d-quasi) in README units, h'' = -(h + A h')/ln(4/h),
+ * with A chosen (bisection in ln A) so that its e equals e_target; n samples
+ * (h, F = (h + A h')/ln(4/h)) equally spaced in time over the contact, into
+ * h[n], F[n]. e_target = 1 gives A = 0 (the elastic curve). */
+int di_qs2d_curve(double v, double e_target, int n, double *A, double *h, double *F, struct di_error *err);
+/* The same with a 2D elastic law (NULL = the paper's ln(4/h); theory.h di_qs_opts.law). */
+int di_qs2d_curve_law(double v, double e_target, int n, const struct di_hertz *law, double *A, double *h, double *F,
+                      struct di_error *err);
 
 #endif

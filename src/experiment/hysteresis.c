@@ -2,6 +2,7 @@
  * the impact observer, loop areas, turning point against eq. (hertz), and the
  * quasi-static curve of eq. (2d-quasi). Conventions: diskimpact/hysteresis.h. */
 #include "diskimpact/hysteresis.h"
+#include "diskimpact/units.h"
 
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_odeiv2.h>
@@ -59,8 +60,8 @@ int di_hysteresis_run(const struct di_body *b, const struct di_impact_opts *o, c
                       struct di_hysteresis *hy, struct di_error *err)
 {
   memset(hy, 0, sizeof *hy);
-  struct rec r = { .hy = hy, .lu = b->radius, .tu = b->radius / b->c, .c = b->c };
-  r.fu = b->mass * b->c * b->c / b->radius;
+  const struct di_units u = di_body_units(b);   /* the one conversion to README units */
+  struct rec r = { .hy = hy, .lu = u.length, .tu = u.time, .fu = u.force, .c = u.speed };
   struct di_impact_opts oo = *o;
   oo.observe = observe;
   oo.observe_ctx = &r;
@@ -75,7 +76,7 @@ int di_hysteresis_run(const struct di_body *b, const struct di_impact_opts *o, c
     di_hysteresis_free(hy);
     return DI_FAIL(err, DI_ENUMERIC, "hysteresis: only %zu steps recorded", hy->n);
   }
-  hy->v = hy->res.v_in / b->c;
+  hy->v = hy->res.v_in / u.speed;
   hy->e = hy->res.e;
   hy->loss = 0.5 * (1.0 - hy->e * hy->e) * hy->v * hy->v;  /* M = 1 */
 
@@ -119,76 +120,4 @@ void di_hysteresis_free(struct di_hysteresis *hy)
   free(hy->p);
   hy->p = NULL;
   hy->n = hy->cap = 0;
-}
-
-/* ---- quasi-static curve, eq. (2d-quasi) in README units ---- */
-
-struct qs_curve_par { double A; const struct di_hertz *law; };
-
-static double qs_leff(const struct di_hertz *law, double h) { return law ? di_hertz_leff(law, h) : log(4.0 / h); }
-
-static int qs_rhs(double t, const double y[], double f[], void *par)
-{
-  const struct qs_curve_par *q = par;
-  const double A = q->A, h = y[0];
-  f[0] = y[1];
-  f[1] = h > 0.0 ? -(h + A * y[1]) / qs_leff(q->law, h) : 0.0;
-  return GSL_SUCCESS;
-}
-
-int di_qs2d_curve(double v, double e_target, int n, double *A_out, double *h, double *F, struct di_error *err)
-{
-  return di_qs2d_curve_law(v, e_target, n, NULL, A_out, h, F, err);
-}
-
-int di_qs2d_curve_law(double v, double e_target, int n, const struct di_hertz *law, double *A_out, double *h, double *F,
-                      struct di_error *err)
-{
-  if (!(v > 0.0 && v < 1.0) || n < 2 || !(e_target > 0.0))
-    return DI_FAIL(err, DI_EINVAL, "quasi-static curve: need 0 < v < 1, e > 0 and n >= 2 (got v = %g, e = %g, n = %d)",
-                   v, e_target, n);
-  struct di_qs_opts qo;
-  di_qs_default(&qo);
-  qo.law = law;
-  struct di_qs_result qr;
-  double A = 0.0;
-  if (e_target < 1.0) {
-    /* e(A) decreases with A: bisection in ln A on [1e-16, 1e3] */
-    double lo = log(1e-16), hi = log(1e3);
-    qo.A = exp(hi);
-    int rc = di_qs2d_run(v, &qo, &qr, err);
-    if (rc) return rc;
-    if (qr.e > e_target)
-      return DI_FAIL(err, DI_EINVAL, "quasi-static curve: e = %g is below the largest reachable e(A = 1e3) = %g", e_target, qr.e);
-    for (int it = 0; it < 80; it++) {
-      double mid = 0.5 * (lo + hi);
-      qo.A = exp(mid);
-      if ((rc = di_qs2d_run(v, &qo, &qr, err))) return rc;
-      if (qr.e > e_target) lo = mid; else hi = mid;
-    }
-    A = exp(0.5 * (lo + hi));
-  }
-  qo.A = A;
-  int rc = di_qs2d_run(v, &qo, &qr, err);
-  if (rc) return rc;
-  struct qs_curve_par par = { A, law };
-  gsl_odeiv2_system sys = { qs_rhs, NULL, 2, &par };
-  gsl_odeiv2_driver *d = gsl_odeiv2_driver_alloc_y_new(&sys, gsl_odeiv2_step_rk8pd, 1e-9, 1e-14, 1e-12);
-  if (!d) return DI_FAIL(err, DI_ENOMEM, "quasi-static curve: out of memory");
-  double t = 0.0, y[2] = { 0.0, v };
-  h[0] = 0.0;
-  F[0] = 0.0;
-  for (int i = 1; i < n; i++) {
-    double ti = qr.tau * i / (n - 1);
-    int s = gsl_odeiv2_driver_apply(d, &t, ti, y);
-    if (s != GSL_SUCCESS) {
-      gsl_odeiv2_driver_free(d);
-      return DI_FAIL(err, DI_ELIB, "quasi-static curve: GSL odeiv2 failed (%s) at t = %g", gsl_strerror(s), t);
-    }
-    h[i] = y[0];
-    F[i] = y[0] > 0.0 ? (y[0] + A * y[1]) / qs_leff(law, y[0]) : 0.0;
-  }
-  gsl_odeiv2_driver_free(d);
-  if (A_out) *A_out = A;
-  return DI_OK;
 }
