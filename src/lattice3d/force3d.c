@@ -1,0 +1,315 @@
+/* Model A in 3D, dynamics: spring and wall forces, energy, and the model
+ * vtable "lattice-sphere" (docs/lattice3d.md).
+ *
+ * Springs: (k/2)(|r_ij| - r0)^2 with k = 1, r0 = d0 (NN) and k = k2, r0 =
+ * sqrt(2) d0 (NNN), so the rest lattice is force-free.  Wall: V0 exp(-a0 y)
+ * on every point, V0 = m c^2 a0 d0 / 2 (the 2D per-point law, docs/models.md).
+ *
+ * Force kernel: structure of arrays (x, y, z of all points), bonds in runs
+ * (a + s, b + s) of one direction; per run the bond forces go to a small
+ * scratch (vectorised sqrt and divide), then the a-ends and the b-ends are
+ * updated in two contiguous loops.  Threads: the runs are grouped by slabs of
+ * two k-planes; a bond of slab s touches slabs s and s + 1 only, so all even
+ * slabs run concurrently, then all odd ones.  Every point receives its terms
+ * in the same order for any thread count (the serial pass runs the same
+ * two-colour order): results are bitwise independent of the threads. */
+#include "diskimpact/lattice3d.h"
+
+#include <math.h>
+#include <omp.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "diskimpact/integrate.h"
+#include "diskimpact/rng.h"
+
+#define WALL_CUT 60.0       /* a0 y > 60: the wall term (< 1e-26 V0) is dropped */
+#define CH 128              /* bonds per scratch chunk */
+#define DI_PAR3D_POINTS 20000   /* spheres with fewer points run the force on one thread */
+enum { OBS_E, OBS_F, OBS_YCOM, OBS_YMIN, DI_OBS };
+
+static const struct di_lattice3d *L3(const struct di_body *b) { return (const struct di_lattice3d *)b; }
+
+#if defined(__GNUC__) && !defined(__clang__) && (defined(__x86_64__) || defined(__i386__)) && !defined(DI_NO_INTRINSICS)
+#define DI_CLONES3 __attribute__((target_clones("avx512f", "avx2", "default"), optimize("fp-contract=off")))
+#else
+#define DI_CLONES3
+#endif
+
+/* t = k (1 - r0/|r|) r for the n bonds r = x_b - x_a (sqrt and divide: exact, so every clone gives the same bits) */
+static DI_CLONES3 void run_bonds(int n, const double *restrict xa, const double *restrict ya, const double *restrict za,
+                                 const double *restrict xb, const double *restrict yb, const double *restrict zb,
+                                 double k, double r0, double *restrict tx, double *restrict ty, double *restrict tz)
+{
+  for (int s = 0; s < n; s++) {
+    const double dx = xb[s] - xa[s], dy = yb[s] - ya[s], dz = zb[s] - za[s];
+    const double r = sqrt(dx * dx + dy * dy + dz * dz);
+    const double c = k - k * r0 / r;
+    tx[s] = c * dx;
+    ty[s] = c * dy;
+    tz[s] = c * dz;
+  }
+}
+
+static void run_update(int n, double *restrict fx, double *restrict fy, double *restrict fz,
+                       const double *restrict tx, const double *restrict ty, const double *restrict tz, double sign)
+{
+  for (int s = 0; s < n; s++) {
+    fx[s] += sign * tx[s];
+    fy[s] += sign * ty[s];
+    fz[s] += sign * tz[s];
+  }
+}
+
+/* The runs of slab sl. */
+static void slab_forces(const struct di_lattice3d *L, int sl, const double *q, double *f)
+{
+  const int N = L->npoints;
+  const double *x = q, *y = q + N, *z = q + 2 * N;
+  double *fx = f, *fy = f + N, *fz = f + 2 * N;
+  double tx[CH], ty[CH], tz[CH];
+  for (int g = L->slab_seg[sl]; g < L->slab_seg[sl + 1]; g++) {
+    const struct di_bond3_seg *sg = &L->seg[g];
+    double k, r0;
+    di_lattice3d_dir(L, sg->dir, &k, &r0, NULL);
+    for (int s0 = 0; s0 < sg->len; s0 += CH) {
+      const int n = sg->len - s0 < CH ? sg->len - s0 : CH, a = sg->a + s0, b = sg->b + s0;
+      run_bonds(n, x + a, y + a, z + a, x + b, y + b, z + b, k, r0, tx, ty, tz);
+      run_update(n, fx + a, fy + a, fz + a, tx, ty, tz, 1.0);
+      run_update(n, fx + b, fy + b, fz + b, tx, ty, tz, -1.0);
+    }
+  }
+}
+
+void di_lattice3d_spring_forces(const struct di_lattice3d *L, const double *q, double *f, int nt)
+{
+  const size_t n3 = 3 * (size_t)L->npoints;
+  const int ns = L->nslab;
+  if (nt <= 1) {
+    memset(f, 0, sizeof(double) * n3);
+    for (int colour = 0; colour < 2; colour++)
+      for (int sl = colour; sl < ns; sl += 2) slab_forces(L, sl, q, f);
+    return;
+  }
+#pragma omp parallel num_threads(nt)
+  {
+#pragma omp for schedule(static)
+    for (size_t i = 0; i < n3; i++) f[i] = 0.0;
+    for (int colour = 0; colour < 2; colour++) {
+#pragma omp for schedule(dynamic, 1)
+      for (int sl = colour; sl < ns; sl += 2) slab_forces(L, sl, q, f);
+    }
+  }
+}
+
+double di_lattice3d_spring_energy(const struct di_lattice3d *L, const double *q)
+{
+  const int N = L->npoints;
+  const double *x = q, *y = q + N, *z = q + 2 * N;
+  double E = 0.0;
+  for (int g = 0; g < L->nseg; g++) {
+    const struct di_bond3_seg *sg = &L->seg[g];
+    double k, r0, e = 0.0;
+    di_lattice3d_dir(L, sg->dir, &k, &r0, NULL);
+    for (int s = 0; s < sg->len; s++) {
+      const int a = sg->a + s, b = sg->b + s;
+      const double dx = x[b] - x[a], dy = y[b] - y[a], dz = z[b] - z[a];
+      const double d = sqrt(dx * dx + dy * dy + dz * dz) - r0;
+      e += d * d;
+    }
+    E += 0.5 * k * e;
+  }
+  return E;
+}
+
+/* Sum in 8 fixed lanes (the order wall_scan uses for the COM height). */
+static double lane_sum(const double *a, int n)
+{
+  double l[8] = { 0 }, s = 0.0;
+  int k = 0;
+  for (; k + 8 <= n; k += 8)
+    for (int u = 0; u < 8; u++) l[u] += a[k + u];
+  for (; k < n; k++) s += a[k];
+  for (int u = 0; u < 8; u++) s += l[u];
+  return s;
+}
+
+static double surf_min(const struct di_lattice3d *L, const double *y)
+{
+  double m = INFINITY;
+  for (int r = 0; r < L->nsurf; r++)
+    if (y[L->surf[r]] < m) m = y[L->surf[r]];
+  return m;
+}
+
+/* Wall on every point: adds to f (may be NULL); returns the wall energy; *F =
+ * total wall force; *ysum = sum of y in lane_sum's order.  Blocks of 8 points
+ * whose lowest is out of reach are skipped after one comparison each. */
+static double wall_scan(const struct di_lattice3d *L, const double *q, double *f, double *F, double *ysum)
+{
+  const int N = L->npoints;
+  const double *y = q + N, a0 = L->body.a0, V0 = L->body.wall_v, ycut = WALL_CUT / a0;
+  double E = 0.0, Ft = 0.0, l[8] = { 0 }, s = 0.0;
+  int k = 0;
+  for (; k <= N; k += 8) {
+    const int full = k + 8 <= N, m = full ? 8 : N - k;
+    double lo = INFINITY;
+    for (int u = 0; u < m; u++) {
+      if (full) l[u] += y[k + u];
+      else s += y[k + u];
+      lo = y[k + u] < lo ? y[k + u] : lo;
+    }
+    if (lo < ycut)
+      for (int u = 0; u < m; u++)
+        if (y[k + u] < ycut) {
+          const double e = V0 * exp(-a0 * y[k + u]);
+          E += e;
+          Ft += a0 * e;
+          if (f) f[N + k + u] += a0 * e;
+        }
+    if (!full) break;
+  }
+  for (int u = 0; u < 8; u++) s += l[u];
+  if (F) *F = Ft;
+  if (ysum) *ysum = s;
+  return E;
+}
+
+static size_t l3_work_size(const struct di_body *b) { return DI_OBS + 4; }
+
+static int l3_threads(const struct di_lattice3d *L)
+{
+  return L->npoints >= DI_PAR3D_POINTS && !omp_in_parallel() && omp_get_max_threads() > 1 && di_inner_threads_ok()
+             ? omp_get_max_threads() : 1;
+}
+
+static void l3_force(const struct di_body *b, const double *q, double *f, double *work)
+{
+  const struct di_lattice3d *L = L3(b);
+  const int N = L->npoints;
+  di_lattice3d_spring_forces(L, q, f, l3_threads(L));
+  double ysum;
+  work[OBS_E] = wall_scan(L, q, f, &work[OBS_F], &ysum);
+  work[OBS_YCOM] = ysum / N;
+  work[OBS_YMIN] = surf_min(L, q + N);
+  if (b->g != 0.0)   /* field: V += m g sum_k y_k (m = 1) */
+    for (int k = 0; k < N; k++) f[N + k] -= b->g;
+}
+
+static void l3_flow0(const struct di_body *b, double h, double *restrict q, double *restrict p)
+{
+  const size_t n = b->n;
+  if (n >= DI_PAR_COORDS && omp_get_max_threads() > 1 && !omp_in_parallel() && di_inner_threads_ok()) {
+#pragma omp parallel for simd schedule(static)
+    for (size_t i = 0; i < n; i++) q[i] += h * p[i];
+  } else {
+    for (size_t i = 0; i < n; i++) q[i] += h * p[i];
+  }
+}
+
+static void l3_deriv(const struct di_body *b, const double *q, const double *p, double *dq, double *dp, double *work)
+{
+  memcpy(dq, p, sizeof(double) * b->n);
+  l3_force(b, q, dp, work);
+}
+
+static double l3_energy(const struct di_body *b, const double *q, const double *p, double *work)
+{
+  const struct di_lattice3d *L = L3(b);
+  double K = 0.0;
+  for (size_t i = 0; i < b->n; i++) K += 0.5 * p[i] * p[i];
+  const double G = b->g != 0.0 ? b->g * lane_sum(q + L->npoints, L->npoints) : 0.0;
+  return K + di_lattice3d_spring_energy(L, q) + wall_scan(L, q, NULL, NULL, NULL) + G;
+}
+
+static void l3_wall(const struct di_body *b, const double *q, struct di_wall *w)
+{
+  const struct di_lattice3d *L = L3(b);
+  w->energy = wall_scan(L, q, NULL, &w->force, NULL);
+  w->ymin = surf_min(L, q + L->npoints);
+}
+
+static void l3_com(const struct di_body *b, const double *q, const double *p, double *y, double *vy)
+{
+  const int N = L3(b)->npoints;
+  *y = lane_sum(q + N, N) / N;
+  *vy = lane_sum(p + N, N) / N;
+}
+
+/* Bitwise wall() and com() of s->q from the last force pass, when it is current. */
+static int l3_observed(const struct di_body *b, const struct di_state *s, struct di_wall *w, double *ycom)
+{
+  if (!s->f_valid) return 0;
+  w->energy = s->work[OBS_E];
+  w->force = s->work[OBS_F];
+  w->ymin = s->work[OBS_YMIN];
+  *ycom = s->work[OBS_YCOM];
+  return 1;
+}
+
+/* Maxwellian momenta, variance T/m per component (m = 1); the COM drift removed unless keep_drift. */
+static void thermal_kick(int N, double T, int keep_drift, double *p, struct di_rng *rng)
+{
+  const double sd = sqrt(T);
+  double m[3] = { 0, 0, 0 };
+  for (int k = 0; k < N; k++)
+    for (int c = 0; c < 3; c++) {
+      const double u = sd * di_rng_normal(rng);
+      p[c * N + k] += u;
+      m[c] += u;
+    }
+  if (keep_drift) return;
+  for (int c = 0; c < 3; c++) {
+    m[c] /= N;
+    for (int k = 0; k < N; k++) p[c * N + k] -= m[c];
+  }
+}
+
+static int l3_init_state(const struct di_body *b, const struct di_init *ini, struct di_state *s, struct di_rng *rng,
+                         struct di_error *err)
+{
+  const struct di_lattice3d *L = L3(b);
+  const int N = L->npoints;
+  if (ini->temperature > 0.0 && !rng) return DI_FAIL(err, DI_EINVAL, "a temperature > 0 needs a random stream");
+  double ymin = INFINITY;
+  for (int k = 0; k < N; k++) ymin = L->x0[N + k] < ymin ? L->x0[N + k] : ymin;
+  for (int k = 0; k < N; k++) {
+    s->q[k] = L->x0[k];
+    s->q[N + k] = L->x0[N + k] - ymin + ini->y_gap;
+    s->q[2 * N + k] = L->x0[2 * N + k];
+    s->p[k] = s->p[2 * N + k] = 0.0;
+    s->p[N + k] = -ini->v;
+  }
+  if (ini->temperature > 0.0) thermal_kick(N, ini->temperature, ini->keep_drift, s->p, rng);
+  s->t = 0.0;
+  s->f_valid = 0;
+  s->force_evals = 0;
+  return DI_OK;
+}
+
+static int l3_defects(const struct di_body *b, const double *q) { return di_lattice3d_inverted(L3(b), q); }
+static int l3_size(const struct di_body *b) { return L3(b)->npoints; }
+static void l3_free(struct di_body *b) { di_lattice3d_free((struct di_lattice3d *)b); }
+
+const struct di_model di_model_lattice3d = {
+  .name = "lattice-sphere",
+  .doc = "model A in 3D: fcc lattice sphere, NN + NNN (k2 = k1/4, isotropic) central springs",
+  .size_name = "points",
+  .size_key = "n_points",
+  .length_unit = "d0",
+  .time_unit = "sqrt(m/k1)",
+  .energy_unit = "m c^2",
+  .default_scheme = "sym4",
+  .size = l3_size,
+  .work_size = l3_work_size,
+  .free = l3_free,
+  .init_state = l3_init_state,
+  .flow0 = l3_flow0,
+  .force = l3_force,
+  .deriv = l3_deriv,
+  .energy = l3_energy,
+  .wall = l3_wall,
+  .com = l3_com,
+  .observed = l3_observed,
+  .defects = l3_defects,
+};
