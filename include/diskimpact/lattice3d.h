@@ -8,7 +8,7 @@
  * sigma = 1/4, Y = 5 k1/(2 a), rho = sqrt(2) m/d0^3, c = sqrt(Y/rho) = (sqrt(5)/2) d0 sqrt(k1/m).
  *
  * Internal units: d0 = m = k1 = 1, time sqrt(m/k1).  The cube axes are x, y, z
- * (rotated about z by theta); the wall is the plane y = 0.
+ * (turned by phi about x, then theta about z); the wall is the plane y = 0.
  * Layout of q (and p): x of every point, then y, then z (n = 3 N). */
 #ifndef DISKIMPACT_LATTICE3D_H
 #define DISKIMPACT_LATTICE3D_H
@@ -21,9 +21,10 @@ struct di_lattice3d_params {
   double radius;        /* R in d0 (>= 2, <= 200); sites with |r| <= R (1 + 1e-12) are kept */
   double a0;            /* wall stiffness a0 in 1/d0 (> 0); V0 = m c^2 a0 d0 / 2 on every point */
   double k2;            /* NNN spring constant in units of k1 (>= 0); 0.25 = isotropic */
-  double theta;         /* rotation of the cube axes about z, radians */
+  double theta;         /* orientation, radians: the cube axes are turned by phi about x, then by theta about z */
+  double phi;
 };
-/* radius 10, a0 100/d0, k2 = 1/4, theta 0 */
+/* radius 10, a0 100/d0, k2 = 1/4, theta = phi = 0 (a cube face, y, toward the wall) */
 void di_lattice3d_params_default(struct di_lattice3d_params *p);
 
 /* A run of bonds (a + s, b + s), s = 0 .. len-1, all of one direction dir

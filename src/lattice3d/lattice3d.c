@@ -224,7 +224,7 @@ static int build_tets(struct di_lattice3d *L, const struct rows3 *rw)
 static void build_sites(struct di_lattice3d *L, const struct rows3 *rw)
 {
   const int N = L->npoints, W = rw->W;
-  const double h = 1.0 / SQRT2, ct = cos(L->par.theta), st = sin(L->par.theta);
+  const double h = 1.0 / SQRT2, ct = cos(L->par.theta), st = sin(L->par.theta), cp = cos(L->par.phi), sp = sin(L->par.phi);
   for (int r = 0; r < W * W; r++) {
     const int j = r % W - rw->M, k = r / W - rw->M;
     for (int i = -rw->imax[r]; i <= rw->imax[r]; i += 2) {
@@ -232,9 +232,10 @@ static void build_sites(struct di_lattice3d *L, const struct rows3 *rw)
       L->ci[3 * s] = i;
       L->ci[3 * s + 1] = j;
       L->ci[3 * s + 2] = k;
-      L->x0[s] = h * (ct * i - st * j);
-      L->x0[N + s] = h * (st * i + ct * j);
-      L->x0[2 * N + s] = h * k;
+      const double X = h * i, Y = h * (cp * j - sp * k), Z = h * (sp * j + cp * k);   /* phi about x */
+      L->x0[s] = ct * X - st * Y;                                                     /* theta about z */
+      L->x0[N + s] = st * X + ct * Y;
+      L->x0[2 * N + s] = Z;
       int nn = 0;
       for (int d = 0; d < 6; d++)
         nn += (site(rw, i + DIRS[d][0], j + DIRS[d][1], k + DIRS[d][2]) >= 0) +
@@ -253,7 +254,7 @@ int di_lattice3d_build(const struct di_lattice3d_params *par, struct di_lattice3
     return DI_FAIL(err, DI_EINVAL, "--a0 must be a positive number (units of 1/d0), got %g", par->a0);
   if (!(par->k2 >= 0.0 && par->k2 <= 10.0))
     return DI_FAIL(err, DI_EINVAL, "k2 (NNN spring constant in units of k1) must be in [0, 10], got %g", par->k2);
-  if (!isfinite(par->theta)) return DI_FAIL(err, DI_EINVAL, "--theta must be a finite number of radians");
+  if (!isfinite(par->theta) || !isfinite(par->phi)) return DI_FAIL(err, DI_EINVAL, "--theta and phi must be finite numbers of radians");
   struct di_lattice3d *L = calloc(1, sizeof *L);
   struct rows3 rw = { 0 };
   long n = 0;

@@ -1,0 +1,118 @@
+/* Model A in 3D (lattice-sphere): force-loop cost and whole impacts.
+ *   bench_lattice3d kernel R [reps]        us per force evaluation on 1 and 2 threads
+ *                                          (medians of 3 runs of reps evaluations), the speedup
+ *   bench_lattice3d impact R v [scheme dt theta phi] one impact at v (units of c): e, contact time,
+ *                                          Hertz's contact time, energy error, steps, wall seconds
+ * Threads inside one impact follow DI_INNER_THREADS (integrate.h); the kernel
+ * mode calls di_lattice3d_spring_forces with an explicit thread count. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "diskimpact/clock.h"
+#include "diskimpact/impact.h"
+#include "diskimpact/lattice3d.h"
+#include "diskimpact/theory.h"
+
+static int cmp(const void *a, const void *b)
+{
+  double x = *(const double *)a, y = *(const double *)b;
+  return x < y ? -1 : x > y;
+}
+
+static double median3(double *t)
+{
+  qsort(t, 3, sizeof *t, cmp);
+  return t[1];
+}
+
+static double cpu_seconds(void)
+{
+  struct timespec ts;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+static int kernel(struct di_lattice3d *L, int reps)
+{
+  const size_t n = 3 * (size_t)L->npoints;
+  double *q = malloc(sizeof(double) * n), *f = malloc(sizeof(double) * n);
+  if (!q || !f) return 1;
+  for (size_t i = 0; i < n; i++) q[i] = L->x0[i] * 1.001;
+  double us[3], t[3], cpu[3];
+  for (int nt = 1; nt <= 2; nt++) {
+    for (int r = 0; r < 3; r++) {
+      double t0 = di_clock_seconds(), c0 = cpu_seconds();
+      for (int k = 0; k < reps; k++) di_lattice3d_spring_forces(L, q, f, nt);
+      t[r] = (di_clock_seconds() - t0) / reps * 1e6;
+      cpu[r] = (cpu_seconds() - c0) / reps * 1e6;
+    }
+    us[nt] = median3(t);
+    printf("threads %d: %.1f us per force evaluation (%.2f ns per spring), runs %.1f %.1f %.1f; CPU us/eval %.1f %.1f %.1f\n",
+           nt, us[nt], 1e3 * us[nt] / (L->nbonds_nn + L->nbonds_nnn), t[0], t[1], t[2], cpu[0], cpu[1], cpu[2]);
+  }
+  double la[3] = { 0, 0, 0 };
+  getloadavg(la, 3);
+  printf("speedup 2 threads / 1 thread: %.2fx (load average %.2f %.2f %.2f)\n", us[1] / us[2], la[0], la[1], la[2]);
+  free(q);
+  free(f);
+  return 0;
+}
+
+/* Hertz sphere on a rigid wall: h* = (5 v^2/(4 k_h))^(2/5), tau = 2 (h_max/v) int_0^1 dx/sqrt(1 - x^(5/2)) = 2.9432 h_max/v. */
+static double hertz_time(const struct di_lattice3d *L, double v)
+{
+  struct di_lattice3d_elastic el;
+  di_lattice3d_elastic(L->par.k2, &el);
+  const double kh = di_kh_3d(DI_KH_SPHERE_WALL, L->body.radius, el.young, el.sigma, L->body.mass);
+  const double hs = pow(5.0 * v * v / (4.0 * kh), 0.4);
+  return 2.0 * 1.4715578 * hs / v;
+}
+
+static int impact(struct di_lattice3d *L, double v, const char *scheme, double dt)
+{
+  struct di_impact_opts o;
+  di_impact_opts_default(&o);
+  o.scheme = di_scheme_find(scheme);
+  if (!o.scheme) return 1;
+  o.dt = dt;
+  o.v = v * L->body.c;
+  struct di_impact_result r;
+  struct di_error err;
+  if (di_impact_run(&L->body, &o, &r, &err)) {
+    fprintf(stderr, "impact: %s\n", err.msg);
+    return 1;
+  }
+  const double tu = L->body.radius / L->body.c;
+  printf("R %g th %g ph %g N %d v %g c %s dt %g: e %.6f contact %.4f R/c (Hertz %.4f) energy error %.2e steps %zu defects_max %d %.2f s\n",
+         L->body.radius, L->par.theta, L->par.phi, L->npoints, v, scheme, dt, r.e, r.contact_time / tu, hertz_time(L, o.v) / tu, r.energy_error,
+         r.steps, r.defects_max, r.elapsed_s);
+  return 0;
+}
+
+int main(int argc, char **argv)
+{
+  if (argc < 3) {
+    fprintf(stderr, "usage: %s kernel R [reps] | impact R v [scheme dt]\n", argv[0]);
+    return 2;
+  }
+  struct di_lattice3d_params p;
+  di_lattice3d_params_default(&p);
+  p.radius = atof(argv[2]);
+  if (strcmp(argv[1], "impact") == 0 && argc > 6) p.theta = atof(argv[6]);
+  if (strcmp(argv[1], "impact") == 0 && argc > 7) p.phi = atof(argv[7]);
+  struct di_lattice3d *L;
+  struct di_error err;
+  if (di_lattice3d_build(&p, &L, &err)) {
+    fprintf(stderr, "%s\n", err.msg);
+    return 2;
+  }
+  printf("lattice-sphere R %g d0: %d points, %d + %d springs\n", p.radius, L->npoints, L->nbonds_nn, L->nbonds_nnn);
+  int rc;
+  if (strcmp(argv[1], "kernel") == 0) rc = kernel(L, argc > 3 ? atoi(argv[3]) : 20);
+  else rc = argc > 3 ? impact(L, atof(argv[3]), argc > 4 ? argv[4] : "verlet", argc > 5 ? atof(argv[5]) : 5e-3) : 2;
+  di_lattice3d_free(L);
+  return rc;
+}
