@@ -35,6 +35,13 @@ static double cpu_seconds(void)
   return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }
 
+static double load1(void)
+{
+  double la = 0;
+  getloadavg(&la, 1);
+  return la;
+}
+
 static int kernel(struct di_lattice3d *L, int reps)
 {
   const size_t n = 3 * (size_t)L->npoints;
@@ -81,14 +88,15 @@ static int impact(struct di_lattice3d *L, double v, const char *scheme, double d
   o.v = v * L->body.c;
   struct di_impact_result r;
   struct di_error err;
+  const double c0 = cpu_seconds();
   if (di_impact_run(&L->body, &o, &r, &err)) {
     fprintf(stderr, "impact: %s\n", err.msg);
     return 1;
   }
   const double tu = L->body.radius / L->body.c;
-  printf("R %g th %g ph %g N %d v %g c %s dt %g: e %.6f contact %.4f R/c (Hertz %.4f) energy error %.2e steps %zu defects_max %d %.2f s\n",
+  printf("R %g th %g ph %g N %d v %g c %s dt %g: e %.6f contact %.4f R/c (Hertz %.4f) energy error %.2e steps %zu defects_max %d %.2f s (CPU %.2f s, load %.2f)\n",
          L->body.radius, L->par.theta, L->par.phi, L->npoints, v, scheme, dt, r.e, r.contact_time / tu, hertz_time(L, o.v) / tu, r.energy_error,
-         r.steps, r.defects_max, r.elapsed_s);
+         r.steps, r.defects_max, r.elapsed_s, cpu_seconds() - c0, load1());
   return 0;
 }
 

@@ -40,7 +40,7 @@ struct di_lattice3d {
   double *x0;           /* 3 N rest positions, layout of q (centred on the central site) */
   int nsurf;            /* points with fewer than 12 NN neighbours */
   int *surf;
-  int nseg;             /* bond runs, grouped by slab (slab_seg), then direction, then row */
+  int nseg;             /* bond runs, grouped by slab (slab_seg), then source row, then direction */
   struct di_bond3_seg *seg;
   int maxseg;
   int nslab;            /* slabs of 2 planes of constant k: bonds of slab s touch planes of slabs s, s+1 only */

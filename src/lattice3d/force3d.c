@@ -24,6 +24,7 @@
 #include "diskimpact/rng.h"
 
 #define WALL_CUT 60.0       /* a0 y > 60: the wall term (< 1e-26 V0) is dropped */
+#define SQRT2_3D 1.4142135623730950488016887
 #define CH 128              /* bonds per scratch chunk */
 #define DI_PAR3D_POINTS 20000   /* spheres with fewer points run the force on one thread */
 enum { OBS_E, OBS_F, OBS_YCOM, OBS_YMIN, DI_OBS };
@@ -31,24 +32,121 @@ enum { OBS_E, OBS_F, OBS_YCOM, OBS_YMIN, DI_OBS };
 static const struct di_lattice3d *L3(const struct di_body *b) { return (const struct di_lattice3d *)b; }
 
 #if defined(__GNUC__) && !defined(__clang__) && (defined(__x86_64__) || defined(__i386__)) && !defined(DI_NO_INTRINSICS)
-#define DI_CLONES3 __attribute__((target_clones("avx512f", "avx2", "default"), optimize("fp-contract=off")))
+#define DI_CLONES3 __attribute__((target_clones("avx2", "default"), optimize("fp-contract=off")))
 #else
 #define DI_CLONES3
 #endif
 
-/* t = k (1 - r0/|r|) r for the n bonds r = x_b - x_a (sqrt and divide: exact, so every clone gives the same bits) */
+/* The portable loops: c = k (1 - r0/|r|) with sqrt and divide (exact, so both clones give the same bits).
+ * run_fused: a-run and b-run in different rows (disjoint), the ends updated in the same loop. */
+static DI_CLONES3 void run_fused(int n, const double *restrict xa, const double *restrict ya, const double *restrict za,
+                                 const double *restrict xb, const double *restrict yb, const double *restrict zb,
+                                 double k, double r0, double *restrict fxa, double *restrict fya, double *restrict fza,
+                                 double *restrict fxb, double *restrict fyb, double *restrict fzb)
+{
+  for (int s = 0; s < n; s++) {
+    const double dx = xb[s] - xa[s], dy = yb[s] - ya[s], dz = zb[s] - za[s];
+    const double c = k - k * r0 / sqrt(dx * dx + dy * dy + dz * dz);
+    const double tx = c * dx, ty = c * dy, tz = c * dz;
+    fxa[s] += tx;
+    fya[s] += ty;
+    fza[s] += tz;
+    fxb[s] -= tx;
+    fyb[s] -= ty;
+    fzb[s] -= tz;
+  }
+}
+
+/* run_bonds: the bond forces only (runs inside one row, b = a + 1: the ends overlap). */
 static DI_CLONES3 void run_bonds(int n, const double *restrict xa, const double *restrict ya, const double *restrict za,
                                  const double *restrict xb, const double *restrict yb, const double *restrict zb,
                                  double k, double r0, double *restrict tx, double *restrict ty, double *restrict tz)
 {
   for (int s = 0; s < n; s++) {
     const double dx = xb[s] - xa[s], dy = yb[s] - ya[s], dz = zb[s] - za[s];
-    const double r = sqrt(dx * dx + dy * dy + dz * dz);
-    const double c = k - k * r0 / r;
+    const double c = k - k * r0 / sqrt(dx * dx + dy * dy + dz * dz);
     tx[s] = c * dx;
     ty[s] = c * dy;
     tz[s] = c * dz;
   }
+}
+
+/* AVX-512: 1/|r| from the 14-bit vrsqrt14pd estimate and two Newton steps
+ * (relative error 2^-14 -> ~2^-27 -> below 1 ulp), cheaper than sqrt and
+ * divide; chosen at run time when the CPU has AVX-512 (DI_KERNEL=generic
+ * forces the portable loops).  The two kernels differ in the last bits only. */
+#if (defined(__x86_64__) || defined(__i386__)) && defined(__GNUC__) && !defined(DI_NO_INTRINSICS)
+#define DI_HAVE_AVX512_3D 1
+#include <immintrin.h>
+#if defined(__clang__)
+#define DI_T512 __attribute__((target("avx512f,fma")))
+#else
+#define DI_T512 __attribute__((target("avx512f,fma"), optimize("fp-contract=off")))
+#endif
+
+static inline DI_T512 __m512d coef512(__m512d dx, __m512d dy, __m512d dz, __m512d k, __m512d kr0)
+{
+  const __m512d half = _mm512_set1_pd(0.5), th = _mm512_set1_pd(1.5);
+  __m512d r2 = _mm512_fmadd_pd(dx, dx, _mm512_fmadd_pd(dy, dy, _mm512_mul_pd(dz, dz)));
+  __m512d hr = _mm512_mul_pd(half, r2), y = _mm512_rsqrt14_pd(r2);
+  y = _mm512_mul_pd(y, _mm512_fnmadd_pd(hr, _mm512_mul_pd(y, y), th));
+  y = _mm512_mul_pd(y, _mm512_fnmadd_pd(hr, _mm512_mul_pd(y, y), th));
+  return _mm512_fnmadd_pd(kr0, y, k);   /* k - k r0 / r */
+}
+
+#define LD(p) _mm512_maskz_loadu_pd(m, (p) + s)
+static DI_T512 void run_fused512(int n, const double *xa, const double *ya, const double *za, const double *xb,
+                                 const double *yb, const double *zb, double k, double r0, double *fxa, double *fya,
+                                 double *fza, double *fxb, double *fyb, double *fzb)
+{
+  const __m512d vk = _mm512_set1_pd(k), vkr0 = _mm512_set1_pd(k * r0);
+  for (int s = 0; s < n; s += 8) {
+    const __mmask8 m = n - s >= 8 ? (__mmask8)0xFF : (__mmask8)((1u << (n - s)) - 1u);
+    __m512d dx = _mm512_sub_pd(LD(xb), LD(xa)), dy = _mm512_sub_pd(LD(yb), LD(ya)), dz = _mm512_sub_pd(LD(zb), LD(za));
+    __m512d c = coef512(dx, dy, dz, vk, vkr0);
+    __m512d tx = _mm512_mul_pd(c, dx), ty = _mm512_mul_pd(c, dy), tz = _mm512_mul_pd(c, dz);
+    _mm512_mask_storeu_pd(fxa + s, m, _mm512_add_pd(LD(fxa), tx));
+    _mm512_mask_storeu_pd(fya + s, m, _mm512_add_pd(LD(fya), ty));
+    _mm512_mask_storeu_pd(fza + s, m, _mm512_add_pd(LD(fza), tz));
+    _mm512_mask_storeu_pd(fxb + s, m, _mm512_sub_pd(LD(fxb), tx));
+    _mm512_mask_storeu_pd(fyb + s, m, _mm512_sub_pd(LD(fyb), ty));
+    _mm512_mask_storeu_pd(fzb + s, m, _mm512_sub_pd(LD(fzb), tz));
+  }
+}
+
+static DI_T512 void run_bonds512(int n, const double *xa, const double *ya, const double *za, const double *xb,
+                                 const double *yb, const double *zb, double k, double r0, double *tx, double *ty, double *tz)
+{
+  const __m512d vk = _mm512_set1_pd(k), vkr0 = _mm512_set1_pd(k * r0);
+  for (int s = 0; s < n; s += 8) {
+    const __mmask8 m = n - s >= 8 ? (__mmask8)0xFF : (__mmask8)((1u << (n - s)) - 1u);
+    __m512d dx = _mm512_sub_pd(LD(xb), LD(xa)), dy = _mm512_sub_pd(LD(yb), LD(ya)), dz = _mm512_sub_pd(LD(zb), LD(za));
+    __m512d c = coef512(dx, dy, dz, vk, vkr0);
+    _mm512_mask_storeu_pd(tx + s, m, _mm512_mul_pd(c, dx));
+    _mm512_mask_storeu_pd(ty + s, m, _mm512_mul_pd(c, dy));
+    _mm512_mask_storeu_pd(tz + s, m, _mm512_mul_pd(c, dz));
+  }
+}
+#undef LD
+#endif
+
+typedef void (*fused_fn)(int, const double *, const double *, const double *, const double *, const double *,
+                         const double *, double, double, double *, double *, double *, double *, double *, double *);
+typedef void (*bonds_fn)(int, const double *, const double *, const double *, const double *, const double *,
+                         const double *, double, double, double *, double *, double *);
+struct kernel3 { fused_fn fused; bonds_fn bonds; };
+
+static struct kernel3 kernel3_pick(void)
+{
+  static int generic = -1;
+  if (generic < 0) {
+    const char *e = getenv("DI_KERNEL");
+    generic = e && strcmp(e, "generic") == 0;
+  }
+#ifdef DI_HAVE_AVX512_3D
+  if (!generic && __builtin_cpu_supports("avx512f")) return (struct kernel3){ run_fused512, run_bonds512 };
+#endif
+  return (struct kernel3){ run_fused, run_bonds };
 }
 
 static void run_update(int n, double *restrict fx, double *restrict fy, double *restrict fz,
@@ -61,8 +159,8 @@ static void run_update(int n, double *restrict fx, double *restrict fy, double *
   }
 }
 
-/* The runs of slab sl. */
-static void slab_forces(const struct di_lattice3d *L, int sl, const double *q, double *f)
+/* The runs of slab sl.  Within-row runs (b = a + 1) go through scratch: bond forces, then the a-ends, then the b-ends. */
+static void slab_forces(const struct di_lattice3d *L, struct kernel3 K, int sl, const double *q, double *f)
 {
   const int N = L->npoints;
   const double *x = q, *y = q + N, *z = q + 2 * N;
@@ -70,13 +168,17 @@ static void slab_forces(const struct di_lattice3d *L, int sl, const double *q, d
   double tx[CH], ty[CH], tz[CH];
   for (int g = L->slab_seg[sl]; g < L->slab_seg[sl + 1]; g++) {
     const struct di_bond3_seg *sg = &L->seg[g];
-    double k, r0;
-    di_lattice3d_dir(L, sg->dir, &k, &r0, NULL);
+    const double k = sg->dir < 6 ? 1.0 : L->par.k2, r0 = sg->dir < 6 ? 1.0 : SQRT2_3D;   /* di_lattice3d_dir */
+    const int a = sg->a, b = sg->b;
+    if (b >= a + sg->len || a >= b + sg->len) {   /* disjoint runs */
+      K.fused(sg->len, x + a, y + a, z + a, x + b, y + b, z + b, k, r0, fx + a, fy + a, fz + a, fx + b, fy + b, fz + b);
+      continue;
+    }
     for (int s0 = 0; s0 < sg->len; s0 += CH) {
-      const int n = sg->len - s0 < CH ? sg->len - s0 : CH, a = sg->a + s0, b = sg->b + s0;
-      run_bonds(n, x + a, y + a, z + a, x + b, y + b, z + b, k, r0, tx, ty, tz);
-      run_update(n, fx + a, fy + a, fz + a, tx, ty, tz, 1.0);
-      run_update(n, fx + b, fy + b, fz + b, tx, ty, tz, -1.0);
+      const int n = sg->len - s0 < CH ? sg->len - s0 : CH, as = a + s0, bs = b + s0;
+      K.bonds(n, x + as, y + as, z + as, x + bs, y + bs, z + bs, k, r0, tx, ty, tz);
+      run_update(n, fx + as, fy + as, fz + as, tx, ty, tz, 1.0);
+      run_update(n, fx + bs, fy + bs, fz + bs, tx, ty, tz, -1.0);
     }
   }
 }
@@ -85,10 +187,11 @@ void di_lattice3d_spring_forces(const struct di_lattice3d *L, const double *q, d
 {
   const size_t n3 = 3 * (size_t)L->npoints;
   const int ns = L->nslab;
+  const struct kernel3 K = kernel3_pick();
   if (nt <= 1) {
     memset(f, 0, sizeof(double) * n3);
     for (int colour = 0; colour < 2; colour++)
-      for (int sl = colour; sl < ns; sl += 2) slab_forces(L, sl, q, f);
+      for (int sl = colour; sl < ns; sl += 2) slab_forces(L, K, sl, q, f);
     return;
   }
 #pragma omp parallel num_threads(nt)
@@ -97,7 +200,7 @@ void di_lattice3d_spring_forces(const struct di_lattice3d *L, const double *q, d
     for (size_t i = 0; i < n3; i++) f[i] = 0.0;
     for (int colour = 0; colour < 2; colour++) {
 #pragma omp for schedule(dynamic, 1)
-      for (int sl = colour; sl < ns; sl += 2) slab_forces(L, sl, q, f);
+      for (int sl = colour; sl < ns; sl += 2) slab_forces(L, K, sl, q, f);
     }
   }
 }

@@ -150,7 +150,9 @@ static void add_run(struct di_lattice3d *L, const struct rows3 *rw, int r, int d
   if (s->len > L->maxseg) L->maxseg = s->len;
 }
 
-/* Runs grouped by slab (planes k = -M + 2s, -M + 2s + 1), then direction, then row. */
+/* Runs grouped by slab (planes k = -M + 2s, -M + 2s + 1), then by source row, then direction: the
+ * source row and its 9 partner rows stay in L1 while their runs are done (measured faster than
+ * direction-major order, bench/README.md). */
 static int build_runs(struct di_lattice3d *L, const struct rows3 *rw)
 {
   const int W = rw->W, ndir = L->par.k2 > 0.0 ? 9 : 6;
@@ -160,9 +162,9 @@ static int build_runs(struct di_lattice3d *L, const struct rows3 *rw)
   if (!L->seg || !L->slab_seg) return -1;
   for (int s = 0; s < L->nslab; s++) {
     L->slab_seg[s] = L->nseg;
-    for (int dir = 0; dir < ndir; dir++)
-      for (int kp = 2 * s; kp < 2 * s + 2 && kp < W; kp++)
-        for (int jr = 0; jr < W; jr++) add_run(L, rw, kp * W + jr, dir);
+    for (int kp = 2 * s; kp < 2 * s + 2 && kp < W; kp++)
+      for (int jr = 0; jr < W; jr++)
+        for (int dir = 0; dir < ndir; dir++) add_run(L, rw, kp * W + jr, dir);
   }
   L->slab_seg[L->nslab] = L->nseg;
   return 0;
