@@ -45,6 +45,7 @@ struct di_lattice3d {
   int maxseg;
   int nslab;            /* slabs of 2 planes of constant k: bonds of slab s touch planes of slabs s, s+1 only */
   int *slab_seg;        /* nslab + 1 offsets into seg */
+  int *slab_pt;         /* nslab + 1 offsets of the slabs' points (contiguous, k-planes are stored in order) */
   int ntet, ntet_reg;   /* tetrahedra (the first ntet_reg regular NN ones, then octahedron quarters) */
   int *tet;             /* 4 ntet point indices, positive volume at rest */
 };

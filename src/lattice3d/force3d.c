@@ -183,25 +183,30 @@ static void slab_forces(const struct di_lattice3d *L, struct kernel3 K, int sl, 
   }
 }
 
+/* Zero the points of slabs sl and sl + 1 (the ones an even slab writes to), then add the even slab's runs. */
+static void slab_even(const struct di_lattice3d *L, struct kernel3 K, int sl, const double *q, double *f)
+{
+  const int N = L->npoints, lo = L->slab_pt[sl], hi = L->slab_pt[sl + 2 <= L->nslab ? sl + 2 : L->nslab];
+  for (int c = 0; c < 3; c++) memset(f + (size_t)c * N + lo, 0, sizeof(double) * (size_t)(hi - lo));
+  slab_forces(L, K, sl, q, f);
+}
+
 void di_lattice3d_spring_forces(const struct di_lattice3d *L, const double *q, double *f, int nt)
 {
-  const size_t n3 = 3 * (size_t)L->npoints;
   const int ns = L->nslab;
   const struct kernel3 K = kernel3_pick();
   if (nt <= 1) {
-    memset(f, 0, sizeof(double) * n3);
-    for (int colour = 0; colour < 2; colour++)
-      for (int sl = colour; sl < ns; sl += 2) slab_forces(L, K, sl, q, f);
+    for (int sl = 0; sl < ns; sl += 2) slab_even(L, K, sl, q, f);
+    for (int sl = 1; sl < ns; sl += 2) slab_forces(L, K, sl, q, f);
     return;
   }
+  /* two barriers: after the even slabs (which also zero f), at the end */
 #pragma omp parallel num_threads(nt)
   {
-#pragma omp for schedule(static)
-    for (size_t i = 0; i < n3; i++) f[i] = 0.0;
-    for (int colour = 0; colour < 2; colour++) {
 #pragma omp for schedule(dynamic, 1)
-      for (int sl = colour; sl < ns; sl += 2) slab_forces(L, K, sl, q, f);
-    }
+    for (int sl = 0; sl < ns; sl += 2) slab_even(L, K, sl, q, f);
+#pragma omp for schedule(dynamic, 1)
+    for (int sl = 1; sl < ns; sl += 2) slab_forces(L, K, sl, q, f);
   }
 }
 

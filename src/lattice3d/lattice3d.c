@@ -124,6 +124,7 @@ void di_lattice3d_free(struct di_lattice3d *L)
   free(L->surf);
   free(L->seg);
   free(L->slab_seg);
+  free(L->slab_pt);
   free(L->tet);
   free(L);
 }
@@ -159,7 +160,9 @@ static int build_runs(struct di_lattice3d *L, const struct rows3 *rw)
   L->nslab = (W + 1) / 2;
   L->seg = malloc(sizeof(struct di_bond3_seg) * (size_t)W * W * 9);
   L->slab_seg = malloc(sizeof(int) * ((size_t)L->nslab + 1));
-  if (!L->seg || !L->slab_seg) return -1;
+  L->slab_pt = malloc(sizeof(int) * ((size_t)L->nslab + 1));
+  if (!L->seg || !L->slab_seg || !L->slab_pt) return -1;
+  for (int s = 0; s <= L->nslab; s++) L->slab_pt[s] = rw->start[(2 * s < W ? 2 * s : W) * W];
   for (int s = 0; s < L->nslab; s++) {
     L->slab_seg[s] = L->nseg;
     for (int kp = 2 * s; kp < 2 * s + 2 && kp < W; kp++)
