@@ -42,13 +42,33 @@ static double load1(void)
   return la;
 }
 
+/* Makespan of the two-colour dynamic schedule on 2 equal threads, work = springs per slab:
+ * the wall-clock speedup an idle 2-core machine allows (load balance only). */
+static double schedule_bound(const struct di_lattice3d *L)
+{
+  double total = 0, span = 0;
+  for (int colour = 0; colour < 2; colour++) {
+    double t[2] = { 0, 0 };
+    for (int sl = colour; sl < L->nslab; sl += 2) {
+      double w = 0;
+      for (int g = L->slab_seg[sl]; g < L->slab_seg[sl + 1]; g++) w += L->seg[g].len;
+      t[t[0] <= t[1] ? 0 : 1] += w;
+      total += w;
+    }
+    span += t[0] > t[1] ? t[0] : t[1];
+  }
+  return total / span;
+}
+
+static double min3(const double *t) { return fmin(t[0], fmin(t[1], t[2])); }
+
 static int kernel(struct di_lattice3d *L, int reps)
 {
   const size_t n = 3 * (size_t)L->npoints;
   double *q = malloc(sizeof(double) * n), *f = malloc(sizeof(double) * n);
   if (!q || !f) return 1;
   for (size_t i = 0; i < n; i++) q[i] = L->x0[i] * 1.001;
-  double us[3], t[3], cpu[3];
+  double us[3], t[3], cpu[3], tmin[3], cmed[3];
   for (int nt = 1; nt <= 2; nt++) {
     for (int r = 0; r < 3; r++) {
       double t0 = di_clock_seconds(), c0 = cpu_seconds();
@@ -56,13 +76,18 @@ static int kernel(struct di_lattice3d *L, int reps)
       t[r] = (di_clock_seconds() - t0) / reps * 1e6;
       cpu[r] = (cpu_seconds() - c0) / reps * 1e6;
     }
+    tmin[nt] = min3(t);
     us[nt] = median3(t);
+    cmed[nt] = median3(cpu);
     printf("threads %d: %.1f us per force evaluation (%.2f ns per spring), runs %.1f %.1f %.1f; CPU us/eval %.1f %.1f %.1f\n",
            nt, us[nt], 1e3 * us[nt] / (L->nbonds_nn + L->nbonds_nnn), t[0], t[1], t[2], cpu[0], cpu[1], cpu[2]);
   }
   double la[3] = { 0, 0, 0 };
   getloadavg(la, 3);
-  printf("speedup 2 threads / 1 thread: %.2fx (load average %.2f %.2f %.2f)\n", us[1] / us[2], la[0], la[1], la[2]);
+  printf("speedup 2 threads / 1 thread: %.2fx median, %.2fx min (load average %.2f %.2f %.2f)\n", us[1] / us[2],
+         tmin[1] / tmin[2], la[0], la[1], la[2]);
+  printf("CPU time per evaluation: 1 thread %.1f us, 2 threads (sum) %.1f us: threading overhead %.1f%%; "
+         "schedule balance bound on 2 idle cores %.2fx\n", cmed[1], cmed[2], 100 * (cmed[2] / cmed[1] - 1), schedule_bound(L));
   free(q);
   free(f);
   return 0;

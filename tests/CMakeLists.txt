@@ -55,3 +55,9 @@ endif()
 if(TEST cli_reproduce_golden)
   set_tests_properties(cli_reproduce_golden PROPERTIES TIMEOUT 1800)
 endif()
+
+# The 3D lattice's portable force loops (sqrt and divide) on machines whose default is the AVX-512 kernel.
+if(TEST test_lattice3d)
+  add_test(NAME test_lattice3d_generic COMMAND test_lattice3d)
+  set_tests_properties(test_lattice3d_generic PROPERTIES TIMEOUT 600 ENVIRONMENT "DI_KERNEL=generic;OMP_NUM_THREADS=2")
+endif()
