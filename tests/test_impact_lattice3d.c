@@ -9,7 +9,8 @@
  *   and the inertia tensor of the final state: E_rot = (1 - e^2) E_in at low v);
  * - the contact time against Hertz's for a sphere on a rigid wall with the
  *   lattice's continuum constants (Y = 5/(2 sqrt 2), sigma = 1/4), at the same
- *   1%-of-peak threshold (GSL quadrature), averaged over orientations. */
+ *   1%-of-peak threshold (GSL quadrature), averaged over orientations;
+ * - a thermal start: (3N - 3) kT/2 of extra energy, e near its T = 0 value. */
 #include <gsl/gsl_integration.h>
 #include <stdlib.h>
 #include <string.h>
@@ -68,10 +69,14 @@ static void finish_rot(void *ctx, const struct di_body *b, const struct di_state
   ((struct rot *)ctx)->erot = 0.5 * (w[0] * Lm[0] + w[1] * Lm[1] + w[2] * Lm[2]);
 }
 
+static double T_run = 0.0;   /* temperature of the next run, units of m c^2 */
+
 static struct di_impact_result run(const struct di_lattice3d *L, double v, const char *scheme, double dt, struct rot *rot)
 {
   struct di_impact_opts o;
   di_impact_opts_default(&o);
+  o.temperature = T_run;
+  o.seed = 5;
   o.scheme = di_scheme_find(scheme);
   o.dt = dt;
   o.v = v * L->body.c;
@@ -127,6 +132,24 @@ static void test_rotation(void)
   di_lattice3d_free(L);
 }
 
+/* A thermal impact through the generic code: the initial energy carries (3N - 3)/2 kT of
+ * thermal kinetic energy (kT = T c^2 internally), and a weak heat bath leaves e near its T = 0 value. */
+static void test_thermal(void)
+{
+  struct di_lattice3d *L = make(5.0, 0.0, 0.0);
+  const double T = 1e-5;
+  struct di_impact_result r0 = run(L, 0.02, "verlet", 0.02, NULL);
+  T_run = T;
+  struct di_impact_result r1 = run(L, 0.02, "verlet", 0.02, NULL);
+  T_run = 0.0;
+  const double c = L->body.c, kin = (3.0 * L->npoints - 3.0) / 2.0 * T * c * c;
+  /* thermal kinetic energy ~ chi^2 with 3N - 3 = 1548 dof: sd 3.6% */
+  test_rel(r1.e0 - r0.e0, kin, 0.15, "T = 1e-5 m c^2: initial energy exceeds T = 0 by (3N - 3) kT/2 (equipartition, kT = T c^2)");
+  test_abs(r1.e, r0.e, 0.01, "T = 1e-5 m c^2: e within 0.01 of its T = 0 value");
+  test_true(r1.energy_error < 1e-4, "thermal impact conserves energy (Verlet dt = 0.02)");
+  di_lattice3d_free(L);
+}
+
 static double hertz_integrand(double x, void *p) { (void)p; return 1.0 / sqrt(1.0 - pow(x, 2.5)); }
 
 /* Hertz, sphere on a rigid wall: h'' = -k_h h^{3/2}, h_max = (5 v^2/(4 k_h))^{2/5}; time with
@@ -173,6 +196,7 @@ int main(void)
 {
   test_symmetric();
   test_rotation();
+  test_thermal();
   test_hertz();
   return test_summary();
 }

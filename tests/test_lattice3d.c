@@ -371,7 +371,7 @@ static void test_thermal(void)
   const int N = L->npoints;
   for (int k = 0; k < N; k++) p2 += pow(s.p[k], 2) + pow(s.p[N + k] + v, 2) + pow(s.p[2 * N + k], 2);
   /* equipartition: <p^2> = T per component, (3N - 3) dof after removing the drift; sd sqrt(2/(3N)) = 0.8% at N = 10185 */
-  test_rel(p2 / (3 * N - 3), T, 0.04, "equipartition: mean p^2 per component = T/m");
+  test_rel(p2 / (3 * N - 3), T * 1.25, 0.04, "equipartition: mean p^2 per component = T/m, T = 1e-3 m c^2 = 1.25e-3 k1 d0^2");
   test_true(b->model->init_state(b, &ini, &s, NULL, &err) == DI_EINVAL, "T > 0 without a random stream is rejected");
   di_state_free(&s);
   di_lattice3d_free(L);

@@ -355,7 +355,8 @@ static int l3_observed(const struct di_body *b, const struct di_state *s, struct
   return 1;
 }
 
-/* Maxwellian momenta, variance T/m per component (m = 1); the COM drift removed unless keep_drift. */
+/* Maxwellian momenta, variance kT/m per component (m = 1, kT in the internal energy unit k1 d0^2);
+ * the COM drift removed unless keep_drift. */
 static void thermal_kick(int N, double T, int keep_drift, double *p, struct di_rng *rng)
 {
   const double sd = sqrt(T);
@@ -388,7 +389,8 @@ static int l3_init_state(const struct di_body *b, const struct di_init *ini, str
     s->p[k] = s->p[2 * N + k] = 0.0;
     s->p[N + k] = -ini->v;
   }
-  if (ini->temperature > 0.0) thermal_kick(N, ini->temperature, ini->keep_drift, s->p, rng);
+  /* ini->temperature is T/(m c^2) (model.h, the descriptor's energy_unit): kT = T c^2 internally */
+  if (ini->temperature > 0.0) thermal_kick(N, ini->temperature * b->c * b->c, ini->keep_drift, s->p, rng);
   s->t = 0.0;
   s->f_valid = 0;
   s->force_evals = 0;
