@@ -268,6 +268,18 @@ static void test_forces(void)
   snprintf(what, sizeof what, "force = -grad energy (central differences, springs + wall), max |f| %.3g", maxf);
   test_abs(maxerr, 0.0, 1e-7 * (1 + maxf), what);
   test_true(maxf > 0.1, "the test state has O(1) forces (the check can fail)");
+  /* the observed hook (wall and COM from the force pass) is bitwise wall() and com() */
+  struct di_wall w1, w2;
+  double y1, y2, vy;
+  s.f_valid = 1;
+  b->model->force(b, s.q, s.f, s.work);
+  test_true(b->model->observed(b, &s, &w1, &y1) == 1, "observed() answers when the force is current");
+  b->model->wall(b, s.q, &w2);
+  b->model->com(b, s.q, s.p, &y2, &vy);
+  test_true(w1.energy == w2.energy && w1.force == w2.force && w1.ymin == w2.ymin && y1 == y2 && w1.energy > 0,
+            "observed() = wall() and com() bitwise (wall in reach)");
+  s.f_valid = 0;
+  test_true(b->model->observed(b, &s, &w1, &y1) == 0, "observed() declines when the force is stale");
   struct di_init ini = { .v = 0.1, .y_gap = 5.0 };
   b->model->init_state(b, &ini, &s, NULL, &err);
   b->model->force(b, s.q, s.f, s.work);
