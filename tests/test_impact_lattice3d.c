@@ -10,7 +10,8 @@
  * - the contact time against Hertz's for a sphere on a rigid wall with the
  *   lattice's continuum constants (Y = 5/(2 sqrt 2), sigma = 1/4), at the same
  *   1%-of-peak threshold (GSL quadrature), averaged over orientations;
- * - a thermal start: (3N - 3) kT/2 of extra energy, e near its T = 0 value. */
+ * - a thermal start: (3N - 3) kT/2 of extra energy, e near its T = 0 value;
+ * - the model's default time steps: every scheme gives sym4's e at a 4x smaller step. */
 #include <gsl/gsl_integration.h>
 #include <stdlib.h>
 #include <string.h>
@@ -150,6 +151,22 @@ static void test_thermal(void)
   di_lattice3d_free(L);
 }
 
+/* Every scheme at the model's default step gives the e of sym4 at a 4x smaller step. */
+static void test_schemes(void)
+{
+  struct di_lattice3d *L = make(4.0, 0.3, 0.4);
+  const double ref = run(L, 0.05, "sym4", 0.005, NULL).e;
+  const char *names[] = { "verlet", "sym4", "rkn4", "bm4", "rk4" };
+  for (int i = 0; i < 5; i++) {
+    const struct di_scheme *sc = di_scheme_find(names[i]);
+    const double dt = L->body.model->dt_default(sc);
+    char what[128];
+    snprintf(what, sizeof what, "%s at the default dt %g: e = e(sym4, dt 0.005) within 1e-4", names[i], dt);
+    test_abs(run(L, 0.05, names[i], dt, NULL).e, ref, 1e-4, what);
+  }
+  di_lattice3d_free(L);
+}
+
 static double hertz_integrand(double x, void *p) { (void)p; return 1.0 / sqrt(1.0 - pow(x, 2.5)); }
 
 /* Hertz, sphere on a rigid wall: h'' = -k_h h^{3/2}, h_max = (5 v^2/(4 k_h))^{2/5}; time with
@@ -197,6 +214,7 @@ int main(void)
   test_symmetric();
   test_rotation();
   test_thermal();
+  test_schemes();
   test_hertz();
   return test_summary();
 }

@@ -397,6 +397,12 @@ static int l3_init_state(const struct di_body *b, const struct di_init *ini, str
   return DI_OK;
 }
 
+/* Default steps (time unit sqrt(m/k1)): 0.02 for the splitting schemes, 4x the scheme's
+ * table value for RK4 (6.4e-3): every scheme gives the same e to 1e-6 as sym4 at dt = 5e-3
+ * (R = 4, 0.05 c) and Verlet at 0.02 the same e to 1.5e-5 as at 0.01 (R = 10, 0.1 c); tested
+ * in tests/test_impact_lattice3d.c. */
+static double l3_dt_default(const struct di_scheme *sc) { return sc->symplectic ? 0.02 : 4.0 * sc->dt_default; }
+
 static int l3_defects(const struct di_body *b, const double *q) { return di_lattice3d_inverted(L3(b), q); }
 static int l3_size(const struct di_body *b) { return L3(b)->npoints; }
 static void l3_free(struct di_body *b) { di_lattice3d_free((struct di_lattice3d *)b); }
@@ -410,6 +416,7 @@ const struct di_model di_model_lattice3d = {
   .time_unit = "sqrt(m/k1)",
   .energy_unit = "m c^2",
   .default_scheme = "sym4",
+  .dt_default = l3_dt_default,
   .size = l3_size,
   .work_size = l3_work_size,
   .free = l3_free,
