@@ -28,7 +28,7 @@ struct di_lattice3d_params {
 void di_lattice3d_params_default(struct di_lattice3d_params *p);
 
 /* A run of bonds (a + s, b + s), s = 0 .. len-1, all of one direction dir
- * (0..5 NN, 6..8 NNN; dir3d_class() gives k and rest length). */
+ * (0..5 NN, 6..8 NNN; di_lattice3d_dir() gives k and rest length). */
 struct di_bond3_seg { int a, b, len, dir; };
 
 struct di_lattice3d {
