@@ -2,7 +2,7 @@
  * routes they replace:
  *  - the wall observables and the COM height the loop takes from the force
  *    pass equal (bitwise) a fresh m->wall() and m->com() at every step;
- *  - the contact time from the bounded history (diskimpact/contact.h) equals
+ *  - the contact time from the bounded history (diskimpact/contact_time.h) equals
  *    the full-history definition (every (t, F) sample, recorded by the
  *    observer): bitwise while nothing is thinned (every real run: the lists
  *    need a few per cent of the steps), for verlet, sym4 and RK4, both wall
@@ -12,7 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "diskimpact/contact.h"
+#include "diskimpact/contact_time.h"
 #include "diskimpact/impact.h"
 #include "diskimpact/lattice.h"
 #include "diskimpact/rng.h"
@@ -86,25 +86,25 @@ static void one_impact(struct di_lattice *L, const char *integ, double v)
   test_true(r.mismatches == 0 && r.n == res.steps + 1, what);
   const double full = span_full(r.t, r.f, r.n, o.contact_frac);
   /* the tracker of the run itself (default capacity) */
-  struct di_contact c;
-  di_contact_init(&c, o.contact_frac, 0);
-  for (size_t i = 0; i < r.n; i++) di_contact_push(&c, r.t[i], r.f[i]);
+  struct di_ctime c;
+  di_ctime_init(&c, o.contact_frac, 0);
+  for (size_t i = 0; i < r.n; i++) di_ctime_push(&c, r.t[i], r.f[i]);
   snprintf(what, sizeof what, "%s v = %g: contact time of the run = full history (%zu thinned entries, %zu samples, lists up to %zu/%zu)",
            integ, v, c.thinned, r.n, c.up_max, c.dn_max);
   if (c.thinned == 0) test_true(memcmp(&full, &res.contact_time, sizeof full) == 0, what);
   else test_abs(res.contact_time / L->body.radius, full / L->body.radius, 1e-6, what);
-  di_contact_free(&c);
+  di_ctime_free(&c);
   /* forced thinning: 128 entries per list */
-  di_contact_init(&c, o.contact_frac, 128);
-  for (size_t i = 0; i < r.n; i++) di_contact_push(&c, r.t[i], r.f[i]);
+  di_ctime_init(&c, o.contact_frac, 128);
+  for (size_t i = 0; i < r.n; i++) di_ctime_push(&c, r.t[i], r.f[i]);
   /* the safety net beyond the capacity (real runs need ~1/30 of the steps, far below the
    * default 65536): crossings in a thinned gap are interpolated across it, so the
    * error is a fraction of the gap, not of a step; 1e-2 R/c still catches a wrong crossing */
   snprintf(what, sizeof what, "%s v = %g: contact time with 128-entry lists (%zu thinned) within 1e-2 R/c of the full history",
            integ, v, c.thinned);
   test_true(c.thinned > 0, "the 128-entry lists did thin");
-  test_abs(di_contact_time(&c) / L->body.radius, full / L->body.radius, 1e-2, what);
-  di_contact_free(&c);
+  test_abs(di_ctime_span(&c) / L->body.radius, full / L->body.radius, 1e-2, what);
+  di_ctime_free(&c);
   free(r.t);
   free(r.f);
 }
@@ -143,15 +143,15 @@ int main(void)
       }
     }
     const int n = 2 + (int)(di_rng_uniform(&rng) * (NS - 2));
-    struct di_contact c;
-    di_contact_init(&c, kind == 2 ? 0.5 : 0.01, NS);
-    for (int i = 0; i < n; i++) di_contact_push(&c, t[i], f[i]);
-    double a = di_contact_time(&c), b = span_full(t, f, (size_t)n, c.frac);
+    struct di_ctime c;
+    di_ctime_init(&c, kind == 2 ? 0.5 : 0.01, NS);
+    for (int i = 0; i < n; i++) di_ctime_push(&c, t[i], f[i]);
+    double a = di_ctime_span(&c), b = span_full(t, f, (size_t)n, c.frac);
     if (memcmp(&a, &b, sizeof a) != 0 || c.thinned) {
       bad++;
       printf("  trial %d (kind %d, n %d): tracker %.17g, full %.17g\n", trial, kind, n, a, b);
     }
-    di_contact_free(&c);
+    di_ctime_free(&c);
   }
   test_true(bad == 0, "200 synthetic histories: the unthinned tracker gives the full-history contact time bitwise");
   return test_summary();

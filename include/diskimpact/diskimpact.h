@@ -22,7 +22,7 @@
 #include "diskimpact/extrapolate.h"
 #include "diskimpact/spectrum.h"
 #include "diskimpact/theory.h"
-#include "diskimpact/contact.h"
+#include "diskimpact/contact_time.h"
 #include "diskimpact/static.h"
 #include "diskimpact/dem.h"
 #include "diskimpact/table.h"

@@ -1,6 +1,6 @@
 /* One normal impact (protocol in diskimpact/impact.h). */
 #include "diskimpact/clock.h"
-#include "diskimpact/contact.h"
+#include "diskimpact/contact_time.h"
 #include "diskimpact/impact.h"
 
 #include <math.h>
@@ -57,10 +57,10 @@ int di_impact_run(const struct di_body *b, const struct di_impact_opts *o,
   double t0 = di_clock_seconds();
   struct di_state s;
   struct di_stepper st = { 0 };
-  struct di_contact h;
-  if (di_contact_init(&h, o->contact_frac, 0)) return DI_FAIL(err, DI_ENOMEM, "out of memory for the force history");
+  struct di_ctime h;
+  if (di_ctime_init(&h, o->contact_frac, 0)) return DI_FAIL(err, DI_ENOMEM, "out of memory for the force history");
   int rc = di_state_alloc(&s, b, err);
-  if (rc) { di_contact_free(&h); return rc; }
+  if (rc) { di_ctime_free(&h); return rc; }
   rc = di_stepper_init(&st, o->scheme, b, err);
   if (rc) goto out;
 
@@ -104,7 +104,7 @@ int di_impact_run(const struct di_body *b, const struct di_impact_opts *o,
   double maxerr = 0.0, peak = 0.0, maxh = 0.0;
   int dmax = m->defects ? 0 : -1;
   size_t steps = 0;
-  di_contact_push(&h, 0.0, w.force);
+  di_ctime_push(&h, 0.0, w.force);
   if (o->observe) o->observe(o->observe_ctx, b, &s, &w, ycom, vycom, 0.0);
 
   for (;;) {
@@ -123,7 +123,7 @@ int di_impact_run(const struct di_body *b, const struct di_impact_opts *o,
     double hh = dist0 - (ycom - w.ymin);
     if (hh > maxh) maxh = hh;
     if (w.force > peak) peak = w.force;
-    di_contact_push(&h, s.t, w.force);
+    di_ctime_push(&h, s.t, w.force);
     if (observe_now) o->observe(o->observe_ctx, b, &s, &w, ycom, vycom, hh);
     int done = w.energy <= end_e && vycom > 0.0;
     if (steps % (size_t)every == 0 || done) {
@@ -159,7 +159,7 @@ int di_impact_run(const struct di_body *b, const struct di_impact_opts *o,
   res->t_end = s.t;
   res->peak_force = peak;
   res->max_h = maxh;
-  res->contact_time = di_contact_time(&h);
+  res->contact_time = di_ctime_span(&h);
   res->energy_error = maxerr;
   res->steps = steps;
   res->force_evals = s.force_evals;
@@ -168,7 +168,7 @@ int di_impact_run(const struct di_body *b, const struct di_impact_opts *o,
   if (o->finish) o->finish(o->finish_ctx, b, &s);
   res->elapsed_s = di_clock_seconds() - t0;
 out:
-  di_contact_free(&h);
+  di_ctime_free(&h);
   di_stepper_free(&st);
   di_state_free(&s);
   return rc;

@@ -5,18 +5,18 @@
 #include <math.h>
 #include <string.h>
 
-#include "diskimpact/contact.h"
+#include "diskimpact/contact_time.h"
 #include "diskimpact/body.h"
 
 /* Upper bound of the force history's bytes for a run of at most max_steps
  * steps: impact.c stores one (t, F) pair per step in arrays grown by
  * doubling (two doubles per entry, x2). Change this with that storage. */
-/* The force history (diskimpact/contact.h): two lists of at most 65536 records
- * each (the default cap of di_contact_init), or fewer when the run is short. */
+/* The force history (diskimpact/contact_time.h): two lists of at most 65536 records
+ * each (the default cap of di_ctime_init), or fewer when the run is short. */
 static double hist_bound_bytes(double max_steps)
 {
   const double per_list = fmin(max_steps + 1.0, 65536.0);
-  return 2.0 * per_list * (double)sizeof(struct di_contact_rec);
+  return 2.0 * per_list * (double)sizeof(struct di_ctime_rec);
 }
 
 double di_impact_tmax(double R, double c, double v, double y_gap)

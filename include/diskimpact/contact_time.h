@@ -1,4 +1,4 @@
-/* diskimpact/contact.h — the contact time of one impact from its wall-force
+/* diskimpact/contact_time.h — the contact time of one impact from its wall-force
  * history, in bounded memory.
  *
  * Definition (impact.h): with thr = frac * peak (peak = the largest force of
@@ -21,12 +21,12 @@
  * ~ (gap)^2 f''/f').  Measured on R = 20, 0.01c, RK4 (129168 steps): exact with
  * the default cap, 1.2e-6 R/c off with cap 16384 (one or two halvings), 1.9e-3
  * R/c with cap 4096 (several). */
-#ifndef DISKIMPACT_CONTACT_H
-#define DISKIMPACT_CONTACT_H
+#ifndef DISKIMPACT_CONTACT_TIME_H
+#define DISKIMPACT_CONTACT_TIME_H
 
 #include <stddef.h>
 
-struct di_contact_rec {
+struct di_ctime_rec {
   double t, f;        /* the sample */
   double tn, fn;      /* up: the sample before it; down: the one after it (valid iff has_nb) */
   double m;           /* up: max f of every earlier sample; down: max f of thinned entries just above */
@@ -34,13 +34,13 @@ struct di_contact_rec {
   int has_nb;
 };
 
-struct di_contact {
+struct di_ctime {
   double frac, peak;
   size_t n;                         /* samples pushed */
   double t_prev, f_prev, fmax;      /* previous sample, max over all samples */
-  struct di_contact_rec *up, *dn;   /* up: deque [up_lo, up_hi); dn: stack [0, dn_n) */
+  struct di_ctime_rec *up, *dn;   /* up: deque [up_lo, up_hi); dn: stack [0, dn_n) */
   size_t up_lo, up_hi, dn_n, cap, alloc;
-  struct di_contact_rec up_anchor;  /* last record dropped from the bottom of up (valid iff up_anchored) */
+  struct di_ctime_rec up_anchor;  /* last record dropped from the bottom of up (valid iff up_anchored) */
   int up_anchored;
   size_t thinned;                   /* entries dropped by thinning (0: result exact) */
   size_t up_max, dn_max;            /* the longest the two lists have been */
@@ -50,11 +50,11 @@ struct di_contact {
  * start at 1024 entries and grow; measured: a ringing contact keeps 1-2% of its steps,
  * e.g. 323/420 entries for 26879 sym4 steps at R = 20, 0.1c; a smooth slow one
  * up to ~37%: 47783/44879 for 129168 RK4 steps at 0.01c). 0 or DI_ENOMEM. */
-int di_contact_init(struct di_contact *c, double frac, size_t cap);
-void di_contact_free(struct di_contact *c);
+int di_ctime_init(struct di_ctime *c, double frac, size_t cap);
+void di_ctime_free(struct di_ctime *c);
 /* Append the sample (t, f); t increasing. 0 or DI_ENOMEM (never after init). */
-int di_contact_push(struct di_contact *c, double t, double f);
+int di_ctime_push(struct di_ctime *c, double t, double f);
 /* The contact time with thr = frac * peak; 0 if no sample reaches thr. */
-double di_contact_time(const struct di_contact *c);
+double di_ctime_span(const struct di_ctime *c);
 
 #endif
