@@ -62,6 +62,10 @@ struct di_impact_result {
   int defects;            /* model defects after the impact (flipped triangles), -1 if n/a */
   int defects_max;        /* maximum during the impact, -1 if n/a */
   double elapsed_s;       /* wall-clock seconds */
+  /* rigid motion along the wall and spin (scene.h; NaN when the model has no such coordinates) */
+  double vx_in, vx_out;   /* COM velocity along the wall before and after */
+  double omega_in, omega_out; /* rigid spin L / I before and after */
+  double L_in, L_out;     /* angular momentum about the COM before and after */
 };
 
 /* Bounds of a run, decided before its first step. */
@@ -81,7 +85,8 @@ int di_impact_plan(const struct di_body *b, const struct di_impact_opts *o, stru
 
 /* Defaults for everything but scheme, dt and v. */
 void di_impact_opts_default(struct di_impact_opts *o);
-/* Run one impact. DI_ENUMERIC on NaN, energy error above energy_tol, or no separation. */
+/* Run one impact: the scene of b alone (scene.h, di_scene_impact_run with vx = omega = 0).
+ * DI_ENUMERIC on NaN, energy error above energy_tol, or no separation. */
 int di_impact_run(const struct di_body *b, const struct di_impact_opts *o,
                   struct di_impact_result *res, struct di_error *err);
 

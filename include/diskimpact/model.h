@@ -21,6 +21,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "diskimpact/contact.h"
 #include "diskimpact/error.h"
 
 struct di_model;
@@ -45,6 +46,9 @@ struct di_body {
   double g;             /* uniform field pulling every mass element toward the wall (-y), an
                            acceleration in internal units (V += M g y_com); 0 after create, set by
                            the owner before any run (compress, Fig. 4) */
+  const struct di_contact *wall; /* the law between this body's surface and the wall y = 0; NULL (as
+                           created) = the exponential wall (a0, wall_v) of di_contact_wall_exp; set by
+                           the owner before any run, like g (di_body_contact resolves it) */
 };
 
 /* Observables of the wall interaction at one configuration. */
@@ -54,12 +58,26 @@ struct di_wall {
   double ymin;          /* lowest rim height (y of the point nearest the wall) */
 };
 
-/* Initial condition of one impact. */
+/* Initial condition of one body: COM position (x, lowest rim point at y_gap),
+ * velocity (vx, -v) and spin omega; today's normal impact is vx = omega = 0. */
 struct di_init {
-  double v;             /* impact speed (COM moving in -y), internal units */
+  double v;             /* normal impact speed (COM moving in -y, v_y = -v), internal units */
   double y_gap;         /* height of the lowest rim point above the wall at start */
   double temperature;   /* internal thermal energy scale (model A: T/(m c^2), B: T/(M c^2)); 0 = at rest */
   int keep_drift;       /* T>0: 0 = remove the sample's COM drift (impact speed exactly v), 1 = keep it */
+  double vx;            /* COM velocity along the wall (+x), internal units; 0 = normal impact */
+  double omega;         /* rigid spin about the COM (counter-clockwise +), internal 1/time; 0 = none */
+  double x;             /* COM x position (model A: shift of the rest lattice), internal length */
+};
+
+/* Rigid-body motion of a body at (q, p): COM and spin. */
+struct di_motion {
+  double x, y;          /* centre of mass */
+  double vx, vy;        /* its velocity */
+  double L;             /* angular momentum about the COM (counter-clockwise +); 0 if the model has no spin */
+  double inertia;       /* moment of inertia about the COM at q (model A: sum m r^2); 0 if none */
+  double omega;         /* L / inertia: the rigid spin; 0 if none */
+  int has_spin;         /* 1 when the model carries tangential motion and rotation (x, vx, L valid) */
 };
 
 /* Per-run state. q, p, f are owned by the run (di_state_alloc/free). */
@@ -116,6 +134,13 @@ struct di_model {
    * com()), so a time loop need not sweep the points again; returns 0 and
    * leaves w, ycom alone when s->f is not current (then call wall(), com()). */
   int (*observed)(const struct di_body *b, const struct di_state *s, struct di_wall *w, double *ycom);
+  /* ---- bodies and contacts (scene.h, contact.h) ---- */
+  /* COM position and velocity, angular momentum and spin at (q, p) (x, vx, L are 0 and has_spin 0
+   * when the model has no such coordinates: model B today). */
+  void (*motion)(const struct di_body *b, const double *q, const double *p, struct di_motion *m);
+  /* The surface a contact law acts on at q, within `reach` of its lowest node (a model may
+   * return more nodes); node arrays may point into q or into work (work_size doubles). */
+  void (*surface)(const struct di_body *b, const double *q, double reach, struct di_surface *s, double *work);
 };
 
 int di_state_alloc(struct di_state *s, const struct di_body *b, struct di_error *err);
@@ -124,5 +149,7 @@ void di_state_free(struct di_state *s);
 void di_state_force(const struct di_body *b, struct di_state *s);
 
 void di_body_free(struct di_body *b);
+/* The wall law of b: b->wall, or (NULL) its model's exponential wall built into *own. */
+const struct di_contact *di_body_contact(const struct di_body *b, struct di_contact *own);
 
 #endif

@@ -72,7 +72,9 @@ int di_impact_plan(const struct di_body *b, const struct di_impact_opts *o, stru
   if (!rc) {
     struct di_wall w;
     b->model->wall(b, s.q, &w);
-    double y_gap = w.energy > 0 ? fmax(0.0, log(w.energy / (o->gap_eps * ke_ref)) / b->a0) : 0.0;
+    struct di_contact own;
+    const struct di_contact *c = di_body_contact(b, &own);
+    double y_gap = w.energy > 0 ? fmax(0.0, c->law->lift(c, w.energy, o->gap_eps * ke_ref)) : 0.0;
     rc = di_impact_bounds(b, o, y_gap, p, err);
   }
   di_state_free(&s);

@@ -15,8 +15,6 @@
 #include "diskimpact/integrate.h"
 #include "diskimpact/rng.h"
 
-/* Beyond a0 y > WALL_CUT the wall term, < exp(-60) V0 ~ 1e-26 V0, is dropped. */
-#define WALL_CUT 60.0
 /* a * b + c as GCC contracts it (-ffp-contract=fast, the gnu11 default) when the
  * target has FMA: written out so the result does not depend on what else the
  * loop computes (the wall force total is live in one caller and dead in another). */
@@ -420,74 +418,40 @@ static double rim_min(const struct di_lattice *L, const double *y)
   return ymin;
 }
 
-/* Add wall forces (f may be NULL); returns the wall energy.  With obs, also the
- * by-products the impact loop reads every step (DI_OBS doubles: energy, force,
- * COM height, lowest rim point), the COM sum riding on the block scan in the
- * lanes of lane_sum, so every value is bitwise what lat_wall/lat_com give. */
+/* Add wall forces (f may be NULL); returns the wall energy.  The wall is the
+ * body's contact law (contact.h) acting on its surface (lat_surface: every point,
+ * or the rim points).  With obs, also the by-products the impact loop reads
+ * every step (DI_OBS doubles: energy, force, COM height, lowest rim point), the
+ * COM sum riding on the law's block scan in the lanes of lane_sum, so every
+ * value is bitwise what lat_wall/lat_com give. */
 static double wall_add(const struct di_lattice *L, const double *q, double *f, double *force_tot, double *obs)
 {
   const int N = L->npoints;
   const double *y = q + N;
-  const double a0 = L->body.a0, V0 = L->body.wall_v, ycut = WALL_CUT / a0;
-  double E = 0.0, F = 0.0, ysum = 0.0;
-  if (L->par.wall == DI_WALL_RIM) {
-    for (int r = 0; r < L->nrim; r++) {
-      int k = L->rim[r];
-      if (y[k] < ycut) {
-        double e = V0 * exp(-a0 * y[k]);
-        E += e;
-        F = FMA(a0, e, F);
-        if (f) f[N + k] = FMA(a0, e, f[N + k]);
-      }
-    }
-    if (obs) ysum = lane_sum(y, N);
-  } else {
-    /* Blocks of 8 points whose lowest is out of reach are skipped with one
-     * vectorised minimum; the few blocks near the wall are done point by point. */
-    v8d acc = { 0 };
-    const v8d vcut = { ycut, ycut, ycut, ycut, ycut, ycut, ycut, ycut };
-    const int nfull = N & ~7;
-    int k0 = 0;
-    while (k0 < nfull) {
-      /* up to 8 blocks of 8: lane u of acc sums y[k] for k = u mod 8, in the
-       * order of lane_sum; one horizontal test per 64 points */
-      const int k1 = k0 + 64 < nfull ? k0 + 64 : nfull;
-      v8l near = { 0 };
-      for (int k = k0; k < k1; k += 8) {
-        v8d yv;
-        memcpy(&yv, y + k, sizeof yv);
-        acc += yv;
-        near |= yv < vcut;
-      }
-      if (near[0] | near[1] | near[2] | near[3] | near[4] | near[5] | near[6] | near[7])
-        for (int k = k0; k < k1; k++)
-          if (y[k] < ycut) {
-            double e = V0 * exp(-a0 * y[k]);
-            E += e;
-            F = FMA(a0, e, F);
-            if (f) f[N + k] = FMA(a0, e, f[N + k]);
-          }
-      k0 = k1;
-    }
-    for (int k = k0; k < N; k++) {
-      if (obs) ysum += y[k];
-      if (y[k] < ycut) {
-        double e = V0 * exp(-a0 * y[k]);
-        E += e;
-        F = FMA(a0, e, F);
-        if (f) f[N + k] = FMA(a0, e, f[N + k]);
-      }
-    }
-    for (int u = 0; u < 8; u++) ysum += acc[u];
-  }
-  if (force_tot) *force_tot = F;
+  struct di_contact own;
+  const struct di_contact *c = di_body_contact(&L->body, &own);
+  const int rim = L->par.wall == DI_WALL_RIM;
+  const struct di_surface s = { .n = rim ? L->nrim : N, .x = q, .y = y, .idx = rim ? L->rim : NULL };
+  struct di_contact_sum a = { .want_ysum = obs && !rim };
+  c->law->points(c, &s, NULL, f ? f + N : NULL, &a);
+  if (force_tot) *force_tot = a.f;
   if (obs) {
-    obs[OBS_E] = E;
-    obs[OBS_F] = F;
-    obs[OBS_YCOM] = ysum / N;
+    obs[OBS_E] = a.e;
+    obs[OBS_F] = a.f;
+    obs[OBS_YCOM] = (rim ? lane_sum(y, N) : a.ysum) / N;
     obs[OBS_YMIN] = rim_min(L, y);
   }
-  return E;
+  return a.e;
+}
+
+/* The surface the wall acts on (par.wall): every point, or the rim points. */
+static void lat_surface(const struct di_body *b, const double *q, double reach, struct di_surface *s, double *work)
+{
+  (void)reach;
+  (void)work;
+  const struct di_lattice *L = LAT(b);
+  const int rim = L->par.wall == DI_WALL_RIM;
+  *s = (struct di_surface){ .n = rim ? L->nrim : L->npoints, .x = q, .y = q + L->npoints, .idx = rim ? L->rim : NULL };
 }
 
 static void lat_force(const struct di_body *b, const double *q, double *f, double *work)
@@ -583,6 +547,38 @@ static void lat_com(const struct di_body *b, const double *q, const double *p, d
   *vy = lane_sum(p + N, N) / N;
 }
 
+/* p += omega e_z x (r - r_com) (m = 1): a rigid rotation about the COM. */
+static void lat_spin(const struct di_lattice *L, double omega, const double *q, double *p)
+{
+  const int N = L->npoints;
+  const double xc = lane_sum(q, N) / N, yc = lane_sum(q + N, N) / N;
+  for (int k = 0; k < N; k++) {
+    p[k] -= omega * (q[N + k] - yc);
+    p[N + k] += omega * (q[k] - xc);
+  }
+}
+
+/* COM, its velocity, the angular momentum about it and the inertia (m = 1). */
+static void lat_motion(const struct di_body *b, const double *q, const double *p, struct di_motion *mo)
+{
+  const struct di_lattice *L = LAT(b);
+  const int N = L->npoints;
+  mo->x = lane_sum(q, N) / N;
+  mo->y = lane_sum(q + N, N) / N;
+  mo->vx = lane_sum(p, N) / N;
+  mo->vy = lane_sum(p + N, N) / N;
+  double Lz = 0.0, I = 0.0;
+  for (int k = 0; k < N; k++) {
+    const double dx = q[k] - mo->x, dy = q[N + k] - mo->y;
+    Lz += dx * (p[N + k] - mo->vy) - dy * (p[k] - mo->vx);
+    I += dx * dx + dy * dy;
+  }
+  mo->L = Lz;
+  mo->inertia = I;
+  mo->omega = I > 0.0 ? Lz / I : 0.0;
+  mo->has_spin = 1;
+}
+
 static int lat_init_state(const struct di_body *b, const struct di_init *ini,
                           struct di_state *s, struct di_rng *rng, struct di_error *err)
 {
@@ -595,9 +591,12 @@ static int lat_init_state(const struct di_body *b, const struct di_init *ini,
   for (int k = 0; k < N; k++) {
     s->q[k] = L->x0[k];
     s->q[N + k] = L->y0[k] - ymin + ini->y_gap;
-    s->p[k] = 0.0;
+    s->p[k] = ini->vx;
     s->p[N + k] = -ini->v;
   }
+  if (ini->x != 0.0)
+    for (int k = 0; k < N; k++) s->q[k] += ini->x;
+  if (ini->omega != 0.0) lat_spin(L, ini->omega, s->q, s->p);
   if (ini->temperature > 0.0) {
     /* Maxwellian, variance T/m per component (m = 1). */
     const double sd = sqrt(ini->temperature);
@@ -648,4 +647,6 @@ const struct di_model di_model_lattice = {
   .com = lat_com,
   .observed = lat_observed,
   .defects = lat_defects,
+  .motion = lat_motion,
+  .surface = lat_surface,
 };

@@ -235,13 +235,14 @@ static double rim_harmonics(const struct di_modal *m, const double *restrict Q, 
   return D;
 }
 
-/* Active node range [i0, i1]: all nodes that may lie within CUT/a0 of the lowest rim point. */
-static void active_range(const struct di_modal *m, const double *F, double D, int *i0, int *i1)
+/* Active node range [i0, i1]: all nodes that may lie within `reach` of the lowest rim
+ * point (the contact law's reach for DI_MODAL_CUT: CUT/a0 for the exponential wall). */
+static void active_range(const struct di_modal *m, const double *F, double D, double reach, int *i0, int *i1)
 {
   double sF = 0.0;
   for (int k = 0; k < m->M; k++) sF += F[k];
-  /* y(0) = y0 - 1 - sF; skipped nodes need y0 - cos(phi) - D > y(0) + CUT/a0 */
-  double s = 1.0 + sF - D - DI_MODAL_CUT / m->body.a0;
+  /* y(0) = y0 - 1 - sF; skipped nodes need y0 - cos(phi) - D > y(0) + reach */
+  double s = 1.0 + sF - D - reach;
   int half = m->ic;
   if (s > -1.0 && s < 1.0) {
     int k = (int)ceil(acos(s) / m->h);
@@ -294,47 +295,76 @@ static void rim_moments(const double *restrict T, int cnt, int M, const double *
   }
 }
 
+/* Lowest rim height from the node heights y[0..cnt): the lowest node, refined by
+ * the parabola through it and its two neighbours. */
+static double rim_lowest(const double *y, int cnt)
+{
+  int imin = 0;
+  for (int i = 0; i < cnt; i++)
+    if (y[i] < y[imin]) imin = i;
+  double ym = y[imin];
+  if (imin > 0 && imin + 1 < cnt) {   /* parabola through the three lowest nodes */
+    double c2 = y[imin + 1] - 2.0 * y[imin] + y[imin - 1], c1 = y[imin + 1] - y[imin - 1];
+    if (c2 > 0.0) ym -= c1 * c1 / (8.0 * c2);
+  }
+  return ym;
+}
+
+/* Mode forces from the node weights e of the wall law (node force y = k e_i):
+ * f[1 + j] = -k (C_j+S_j)/2 E_{n+1} + ..., with the rim moments E_m = sum_i e_i cos(m phi_i)
+ * (sine moments Es for the other parity). */
+static void mode_forces(const struct di_modal *m, int i0, int cnt, const double *e, double k, double *f, double *E,
+                        double *Es)
+{
+  const int M = m->M, N = m->N;
+  const double *restrict T = m->T + (size_t)i0 * M;
+  rim_moments(T, cnt, M, e, E, m->par.blas);
+  const double g = -k;
+  for (int j = 0; j < m->Nc; j++) f[1 + j] = g * (m->cp[j] * E[m->mp[j]] + m->cm[j] * E[m->mm[j]]);
+  if (m->Ts) {   /* sine moments Es_m = sum_i w_i e^{-a0 y_i} sin(m phi_i) for the other parity */
+    const double *restrict Ts = m->Ts + (size_t)i0 * M;
+    rim_moments(Ts, cnt, M, e, Es, m->par.blas);
+    for (int j = m->Nc; j < N; j++) f[1 + j] = g * (m->cp[j] * Es[m->mp[j]] + m->cm[j] * Es[m->mm[j]]);
+  }
+}
+
+/* The windowed rim surface at q: harmonics, active range [i0, i0 + cnt) within
+ * the law's reach, node heights into y. */
+static int rim_window(const struct di_modal *m, const double *q, const struct di_contact *c, double *work, int *i0)
+{
+  const int M = m->M;
+  double *F = work, *G = work + 2 * M, *y = work + 4 * M;
+  double D = rim_harmonics(m, q + 1, F, G);
+  int i1;
+  active_range(m, F, D, c->law->reach(c, DI_MODAL_CUT), i0, &i1);
+  rim_heights(m, q[0], F, G, *i0, i1, y);
+  return i1 - *i0 + 1;
+}
+
+/* Wall energy and forces through the body's contact law on the rim quadrature
+ * nodes: f[0] = -dV/dy0, f[1..N] = -dV/dQ_j (if f); work: 4 M + 2 nq. */
 static double wall_eval(const struct di_modal *m, const double *q, double *f, double *work,
                         double *ftot, double *ymin)
 {
-  const int M = m->M, N = m->N;
-  double *F = work, *E = work + M, *G = work + 2 * M, *Es = work + 3 * M, *y = work + 4 * M, *e = y + m->nq;
-  double D = rim_harmonics(m, q + 1, F, G);
-  int i0, i1;
-  active_range(m, F, D, &i0, &i1);
-  const int cnt = i1 - i0 + 1;
-  rim_heights(m, q[0], F, G, i0, i1, y);
-  const double a0 = m->body.a0, V1 = m->body.wall_v;
-  double S = 0.0;
-  int imin = 0;
-  for (int i = 0; i < cnt; i++) {
-    e[i] = m->w[i0 + i] * exp(-a0 * y[i]);
-    S += e[i];
-    if (y[i] < y[imin]) imin = i;
-  }
-  if (ymin) {
-    double ym = y[imin];
-    if (imin > 0 && imin + 1 < cnt) {   /* parabola through the three lowest nodes */
-      double c2 = y[imin + 1] - 2.0 * y[imin] + y[imin - 1], c1 = y[imin + 1] - y[imin - 1];
-      if (c2 > 0.0) ym -= c1 * c1 / (8.0 * c2);
-    }
-    *ymin = ym;
-  }
-  if (ftot) *ftot = a0 * V1 * S;
+  const int M = m->M;
+  double *E = work + M, *Es = work + 3 * M, *y = work + 4 * M, *e = y + m->nq;
+  struct di_contact own;
+  const struct di_contact *c = di_body_contact(&m->body, &own);
+  int i0;
+  const int cnt = rim_window(m, q, c, work, &i0);
+  const struct di_surface s = { .n = cnt, .y = y, .w = m->w + i0 };
+  struct di_contact_sum a = { 0 };
+  c->law->nodes(c, &s, e, &a);
+  struct di_contact_total t;
+  double k;
+  c->law->nodes_total(c, &a, &t, &k);
+  if (ymin) *ymin = rim_lowest(y, cnt);
+  if (ftot) *ftot = t.force;
   if (f) {
-    f[0] = a0 * V1 * S;
-    /* moments E_m = sum_i w_i e^{-a0 y_i} cos(m phi_i) */
-    const double *restrict T = m->T + (size_t)i0 * M;
-    rim_moments(T, cnt, M, e, E, m->par.blas);
-    const double g = -a0 * V1;
-    for (int j = 0; j < m->Nc; j++) f[1 + j] = g * (m->cp[j] * E[m->mp[j]] + m->cm[j] * E[m->mm[j]]);
-    if (m->Ts) {   /* sine moments Es_m = sum_i w_i e^{-a0 y_i} sin(m phi_i) for the other parity */
-      const double *restrict Ts = m->Ts + (size_t)i0 * M;
-      rim_moments(Ts, cnt, M, e, Es, m->par.blas);
-      for (int j = m->Nc; j < N; j++) f[1 + j] = g * (m->cp[j] * Es[m->mp[j]] + m->cm[j] * Es[m->mm[j]]);
-    }
+    f[0] = t.force;
+    mode_forces(m, i0, cnt, e, k, f, E, Es);
   }
-  return V1 * S;
+  return t.energy;
 }
 
 static size_t mod_work_size(const struct di_body *b) { return 4 * (size_t)MOD(b)->M + 2 * (size_t)MOD(b)->nq; }
@@ -418,41 +448,73 @@ static double mod_energy(const struct di_body *b, const double *q, const double 
   return E + wall_eval(m, q, NULL, work, NULL, NULL);
 }
 
-/* Wall observables without scratch (the vtable gives none): one streaming
- * pass over the active nodes with a 3-node window for the minimum. */
+/* Wall observables without scratch (the vtable gives none): the active nodes
+ * in pieces of up to 64 (node heights on the stack, handed to the contact law
+ * in order, so its sum is the one wall_eval forms) with a 3-node window for
+ * the minimum. */
 static void mod_wall(const struct di_body *b, const double *q, struct di_wall *wo)
 {
   const struct di_modal *m = MOD(b);
   const int M = m->M;
   double F[M], G[M];
   double D = rim_harmonics(m, q + 1, F, G);
+  struct di_contact own;
+  const struct di_contact *c = di_body_contact(b, &own);
   int i0, i1;
-  active_range(m, F, D, &i0, &i1);
-  const double a0 = m->body.a0, V1 = m->body.wall_v;
-  double S = 0.0, ybest = INFINITY, yl = NAN, yr = NAN, yprev = NAN;
+  active_range(m, F, D, c->law->reach(c, DI_MODAL_CUT), &i0, &i1);
+  struct di_contact_sum a = { 0 };
+  double ybest = INFINITY, yl = NAN, yr = NAN, yprev = NAN, yb[64];
   int best = -1;
-  for (int i = i0; i <= i1; i++) {
-    const double *row = m->T + (size_t)i * M;
-    double s = 0.0;
-    for (int k = 0; k < M; k++) s += row[k] * F[k];
-    if (m->Ts) {
-      const double *rs = m->Ts + (size_t)i * M;
-      for (int k = 0; k < M; k++) s += rs[k] * G[k];
+  for (int p0 = i0; p0 <= i1; p0 += 64) {
+    const int cnt = i1 - p0 + 1 < 64 ? i1 - p0 + 1 : 64;
+    for (int u = 0; u < cnt; u++) {
+      const int i = p0 + u;
+      const double *row = m->T + (size_t)i * M;
+      double s = 0.0;
+      for (int k = 0; k < M; k++) s += row[k] * F[k];
+      if (m->Ts) {
+        const double *rs = m->Ts + (size_t)i * M;
+        for (int k = 0; k < M; k++) s += rs[k] * G[k];
+      }
+      double y = q[0] - m->cphi[i] - s;
+      yb[u] = y;
+      if (best == i - 1) yr = y;
+      if (y < ybest) { ybest = y; best = i; yl = yprev; yr = NAN; }
+      yprev = y;
     }
-    double y = q[0] - m->cphi[i] - s;
-    S += m->w[i] * exp(-a0 * y);
-    if (best == i - 1) yr = y;
-    if (y < ybest) { ybest = y; best = i; yl = yprev; yr = NAN; }
-    yprev = y;
+    const struct di_surface sf = { .n = cnt, .y = yb, .w = m->w + p0 };
+    c->law->nodes(c, &sf, NULL, &a);
   }
   double ym = ybest;
   if (isfinite(yl) && isfinite(yr)) {
     double c2 = yr - 2.0 * ybest + yl, c1 = yr - yl;
     if (c2 > 0.0) ym -= c1 * c1 / (8.0 * c2);
   }
-  wo->energy = V1 * S;
-  wo->force = a0 * V1 * S;
+  struct di_contact_total t;
+  c->law->nodes_total(c, &a, &t, NULL);
+  wo->energy = t.energy;
+  wo->force = t.force;
   wo->ymin = ym;
+}
+
+/* The rim quadrature nodes the wall acts on (y only; x is not formed: issue 14). */
+static void mod_surface(const struct di_body *b, const double *q, double reach, struct di_surface *s, double *work)
+{
+  const struct di_modal *m = MOD(b);
+  const int M = m->M;
+  double *F = work, *G = work + 2 * M, *y = work + 4 * M;
+  double D = rim_harmonics(m, q + 1, F, G);
+  int i0, i1;
+  active_range(m, F, D, reach, &i0, &i1);
+  rim_heights(m, q[0], F, G, i0, i1, y);
+  *s = (struct di_surface){ .n = i1 - i0 + 1, .x = NULL, .y = y, .w = m->w + i0 };
+}
+
+/* No tangential coordinate and no rigid rotation (excluded with the zero modes). */
+static void mod_motion(const struct di_body *b, const double *q, const double *p, struct di_motion *mo)
+{
+  (void)b;
+  *mo = (struct di_motion){ .y = q[0], .vy = p[0], .has_spin = 0 };
 }
 
 static void mod_com(const struct di_body *b, const double *q, const double *p, double *y, double *vy)
@@ -473,6 +535,10 @@ static int mod_init_state(const struct di_body *b, const struct di_init *ini,
 {
   const struct di_modal *m = MOD(b);
   if (ini->temperature > 0.0 && !rng) return DI_FAIL(err, DI_EINVAL, "a temperature > 0 needs a random stream");
+  if (ini->vx != 0.0 || ini->omega != 0.0 || ini->x != 0.0)
+    return DI_FAIL(err, DI_EINVAL, "model B (modal) carries no motion along the wall and no spin yet (vx %g, omega %g, x %g "
+                   "given): its rigid translation along x and rotation are not among its coordinates (issue 13)",
+                   ini->vx, ini->omega, ini->x);
   memset(s->q, 0, sizeof(double) * b->n);
   memset(s->p, 0, sizeof(double) * b->n);
   if (ini->temperature > 0.0) {
@@ -528,4 +594,6 @@ const struct di_model di_model_modal = {
   .wall = mod_wall,
   .com = mod_com,
   .defects = NULL,
+  .motion = mod_motion,
+  .surface = mod_surface,
 };
