@@ -23,7 +23,7 @@ const char *di_scheme_names(void);
 
 struct di_body {
   const struct di_model *model; size_t n; double mass; double radius; double c; double a0;
-  double wall_v; double g;
+  double wall_v; double g; const void *wall;
 };
 enum di_spring_law { DI_SPRINGS_NONLINEAR = 0, DI_SPRINGS_LINEAR = 1 };
 struct di_lattice_params { double radius; double theta; double a0; int wall; double kappa_disorder; uint64_t disorder_seed; int springs; };
@@ -46,6 +46,7 @@ struct di_impact_result {
   double v_in; double v_out; double e; double contact_time; double t_end; double y_gap;
   double peak_force; double max_h; double energy_error; double e0; size_t steps; size_t force_evals;
   int defects; int defects_max; double elapsed_s;
+  double vx_in, vx_out; double omega_in, omega_out; double L_in, L_out;
 };
 int di_impact_opts_model_default(struct di_impact_opts *o, const struct di_model *model,
                                  const char *integrator, struct di_error *err);
