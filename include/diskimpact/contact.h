@@ -86,9 +86,11 @@ struct di_contact {
 
 /* The exponential wall phi(y) = v0 exp(-a0 y) on the plane y = 0 (frictionless: fx = 0). */
 extern const struct di_contact_law di_contact_law_wall_exp;
-/* Exponential body-body repulsion v0 exp(-a0 (r - 0)) between nodes of two discrete
- * surfaces within a0 r < cut (O(na nb); issue 14 brings the cell list). */
+/* Exponential body-body repulsion v0 exp(-a0 r) between the nodes of two discrete
+ * surfaces within a0 r < cut (all pairs, O(na nb); issue 14 brings the cell list). */
 extern const struct di_contact_law di_contact_law_pair_exp;
+/* No wall: zero energy and force (a free body; the bodies of a collision). */
+extern const struct di_contact_law di_contact_law_none;
 /* The exponential wall with stiffness a0 and prefactor v0 (cut 60). */
 struct di_contact di_contact_wall_exp(double a0, double v0);
 

@@ -151,5 +151,7 @@ void di_state_force(const struct di_body *b, struct di_state *s);
 void di_body_free(struct di_body *b);
 /* The wall law of b: b->wall, or (NULL) its model's exponential wall built into *own. */
 const struct di_contact *di_body_contact(const struct di_body *b, struct di_contact *own);
+/* Point b's wall law at c (NULL = the model's exponential wall); before any run. */
+void di_body_set_wall(struct di_body *b, const struct di_contact *c);
 
 #endif

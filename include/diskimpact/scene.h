@@ -36,8 +36,6 @@ struct di_scene {
 
 /* A scene of one body b at rest along the wall (the normal impact). */
 struct di_scene di_scene_one(const struct di_body *b);
-/* Point b's wall law at c (NULL = the model's exponential wall); before any run. */
-void di_body_set_wall(struct di_body *b, const struct di_contact *c);
 /* Run the impact protocol of impact.h on the scene: body 0 approaches the wall
  * at o->v with its (x, vx, omega); res also gets the tangential and spin
  * observables (vx_in/out, omega_in/out, L_in/out). DI_EINVAL for nbody != 1. */

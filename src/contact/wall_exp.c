@@ -141,3 +141,5 @@ const struct di_contact *di_body_contact(const struct di_body *b, struct di_cont
   *own = di_contact_wall_exp(b->a0, b->wall_v);
   return own;
 }
+
+void di_body_set_wall(struct di_body *b, const struct di_contact *c) { b->wall = c; }

@@ -30,8 +30,6 @@ struct di_scene di_scene_one(const struct di_body *b)
   return sc;
 }
 
-void di_body_set_wall(struct di_body *b, const struct di_contact *c) { b->wall = c; }
-
 /* Wall observables and the COM height after a step: from the force pass when
  * the model keeps them (model A after verlet/sym4: no second sweep over the
  * points), else recomputed. */
