@@ -23,6 +23,8 @@
 #include "diskimpact/spectrum.h"
 #include "diskimpact/theory.h"
 #include "diskimpact/contact_time.h"
+#include "diskimpact/contact.h"
+#include "diskimpact/scene.h"
 #include "diskimpact/static.h"
 #include "diskimpact/dem.h"
 #include "diskimpact/table.h"
