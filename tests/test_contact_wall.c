@@ -90,6 +90,25 @@ static void lattice_case(int wall_mode)
   di_state_force(b, &s);
   test_true(b->model->observed(b, &s, &wo, &yc) && same(wo.energy, Eold) && same(wo.force, Fold) && same(wo.ymin, w.ymin),
             "model A: force-pass by-products = old formula bitwise");
+  /* the same through the hooks a scene uses: surface -> law -> node forces -> surface_force */
+  {
+    struct di_contact own;
+    const struct di_contact *c = di_body_contact(b, &own);
+    struct di_surface sf;
+    b->model->surface(b, s.q, INFINITY, &sf, s.work);
+    double *fyn = calloc((size_t)N + DI_PAD, sizeof(double)), *f3 = calloc(b->n + DI_PAD, sizeof(double));
+    struct di_contact_sum a = { 0 };
+    c->law->points(c, &sf, NULL, fyn, &a);   /* node forces alone */
+    di_body_set_wall(b, &none);
+    b->model->force(b, s.q, f3, s.work);     /* springs alone */
+    di_body_set_wall(b, NULL);
+    b->model->surface_force(b, &sf, NULL, fyn, f3, s.work);
+    int nd = 0;
+    for (size_t i = 0; i < b->n; i++) nd += !same(f3[i], fw[i]);   /* fw: force() with the wall */
+    test_true(nd == 0 && same(a.e, Eold), "model A: surface + law + surface_force = force() bitwise");
+    free(fyn);
+    free(f3);
+  }
   /* twice the prefactor: every wall term doubles exactly */
   struct di_contact two = di_contact_wall_exp(b->a0, 2.0 * b->wall_v);
   di_body_set_wall(b, &two);
@@ -170,6 +189,23 @@ static void modal_case(void)
   struct di_contact_total tot;
   c->law->nodes_total(c, &a, &tot, NULL);
   test_true(same(tot.energy, w.energy) && same(tot.force, w.force), "model B: surface hook + law = wall() bitwise");
+  {   /* node forces k g_i back through surface_force = force() (the scale applied before the moments: 1e-12) */
+    const int nn = sf.n;
+    double *g = malloc(sizeof(double) * (nn + 1)), *fn = calloc(b->n + DI_PAD, sizeof(double)), k;
+    struct di_contact_sum a2 = { 0 };
+    c->law->nodes(c, &sf, g, &a2);
+    c->law->nodes_total(c, &a2, &tot, &k);
+    for (int i = 0; i < nn; i++) g[i] *= k;
+    b->model->surface_force(b, &sf, NULL, g, fn, s.work);
+    double dmax = 0.0, big = 0.0;
+    for (size_t j = 0; j < b->n; j++) {
+      dmax = fmax(dmax, fabs(fn[j] - f[j]));
+      big = fmax(big, fabs(f[j]));
+    }
+    test_abs(dmax / big, 0.0, 1e-12, "model B: surface + law node forces + surface_force = force() (max error / max force)");
+    free(g);
+    free(fn);
+  }
   struct di_contact two = di_contact_wall_exp(b->a0, 2.0 * b->wall_v);
   di_body_set_wall(b, &two);
   double *f2 = calloc(b->n + DI_PAD, sizeof(double));

@@ -141,6 +141,11 @@ struct di_model {
   /* The surface a contact law acts on at q, within `reach` of its lowest node (a model may
    * return more nodes); node arrays may point into q or into work (work_size doubles). */
   void (*surface)(const struct di_body *b, const double *q, double reach, struct di_surface *s, double *work);
+  /* Add the generalised forces of node forces on the surface s (as surface() returned it) into f:
+   * fx, fy indexed like the surface's coordinates (discrete: entry idx[i]; quadrature: node i);
+   * fx may be NULL (model B takes fy only: its rim x is not formed). work as for surface(). */
+  void (*surface_force)(const struct di_body *b, const struct di_surface *s, const double *fx, const double *fy,
+                        double *f, double *work);
 };
 
 int di_state_alloc(struct di_state *s, const struct di_body *b, struct di_error *err);

@@ -558,6 +558,19 @@ static void lat_spin(const struct di_lattice *L, double omega, const double *q, 
   }
 }
 
+/* Node forces of the surface are point forces: f += (fx, fy) at every surface point. */
+static void lat_surface_force(const struct di_body *b, const struct di_surface *s, const double *fx, const double *fy,
+                              double *f, double *work)
+{
+  (void)work;
+  const int N = LAT(b)->npoints;
+  for (int i = 0; i < s->n; i++) {
+    const int k = s->idx ? s->idx[i] : i;
+    if (fx) f[k] += fx[k];
+    f[N + k] += fy[k];
+  }
+}
+
 /* COM, its velocity, the angular momentum about it and the inertia (m = 1). */
 static void lat_motion(const struct di_body *b, const double *q, const double *p, struct di_motion *mo)
 {
@@ -649,4 +662,5 @@ const struct di_model di_model_lattice = {
   .defects = lat_defects,
   .motion = lat_motion,
   .surface = lat_surface,
+  .surface_force = lat_surface_force,
 };

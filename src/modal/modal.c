@@ -510,6 +510,27 @@ static void mod_surface(const struct di_body *b, const double *q, double reach, 
   *s = (struct di_surface){ .n = i1 - i0 + 1, .x = NULL, .y = y, .w = m->w + i0 };
 }
 
+/* Node forces fy_i (along +y) on the window of mod_surface back to the COM and
+ * the modes: f[0] += sum_i fy_i, f[1 + j] += -sum_i fy_i g_j(phi_i) through the
+ * rim moments E_m = sum_i fy_i cos(m phi_i) (and sine moments for the other parity);
+ * the window starts where s->w points. */
+static void mod_surface_force(const struct di_body *b, const struct di_surface *s, const double *fx, const double *fy,
+                              double *f, double *work)
+{
+  (void)fx;
+  const struct di_modal *m = MOD(b);
+  const int M = m->M, i0 = (int)(s->w - m->w), cnt = s->n;
+  double *E = work + M, *Es = work + 3 * M, S = 0.0;
+  for (int i = 0; i < cnt; i++) S += fy[i];
+  f[0] += S;
+  rim_moments(m->T + (size_t)i0 * M, cnt, M, fy, E, m->par.blas);
+  for (int j = 0; j < m->Nc; j++) f[1 + j] -= m->cp[j] * E[m->mp[j]] + m->cm[j] * E[m->mm[j]];
+  if (m->Ts) {
+    rim_moments(m->Ts + (size_t)i0 * M, cnt, M, fy, Es, m->par.blas);
+    for (int j = m->Nc; j < m->N; j++) f[1 + j] -= m->cp[j] * Es[m->mp[j]] + m->cm[j] * Es[m->mm[j]];
+  }
+}
+
 /* No tangential coordinate and no rigid rotation (excluded with the zero modes). */
 static void mod_motion(const struct di_body *b, const double *q, const double *p, struct di_motion *mo)
 {
@@ -596,4 +617,5 @@ const struct di_model di_model_modal = {
   .defects = NULL,
   .motion = mod_motion,
   .surface = mod_surface,
+  .surface_force = mod_surface_force,
 };
