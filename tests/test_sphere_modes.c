@@ -11,6 +11,7 @@
 #include <gsl/gsl_roots.h>
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "diskimpact/sphere.h"
 #include "test_util.h"
@@ -268,6 +269,40 @@ static void test_surface(void)
   di_sphere_modes_free(t);
 }
 
+/* The CSV writer (the CLI's modes --body sphere goes through it): header
+ * first, '#' lines, one row per multiplet whose omega_ct reads back to the
+ * same double. */
+static void test_csv(void)
+{
+  struct di_sphere_table *t;
+  struct di_error err = { 0 };
+  if (di_sphere_modes_build(6, 12.0, 0.3, 0.0, &t, &err)) { test_true(0, err.msg); return; }
+  FILE *fp = tmpfile();
+  char *argv[] = { "diskimpact", "modes", "--body", "sphere" };
+  int rc = fp ? di_sphere_modes_write_csv(fp, t, 4, argv) : -1;
+  char line[1024];
+  int rows = 0, same = 0, first = 1, header = 0;
+  if (fp) rewind(fp);
+  while (fp && fgets(line, sizeof line, fp)) {
+    if (first) header = strcmp(line, "family,n,l,omega_ct,omega_cl,multiplicity,U_R,V_R\n") == 0;
+    first = 0;
+    if (line[0] != 's' && line[0] != 't') continue;
+    char fam[16];
+    int n, l;
+    double w;
+    if (sscanf(line, "%15[a-z],%d,%d,%lf", fam, &n, &l, &w) == 4 && rows < t->count) {
+      const struct di_sphere_mode *m = &t->mode[rows];
+      same += w == m->omega_ct && n == m->n && l == m->l && (strcmp(fam, "torsional") == 0) == (m->family == 1);
+    }
+    rows++;
+  }
+  char what[160];
+  snprintf(what, sizeof what, "CSV: header line, %d rows for %d multiplets, %d read back exactly", rows, t->count, same);
+  test_true(rc == 0 && header && rows == t->count && same == t->count, what);
+  if (fp) fclose(fp);
+  di_sphere_modes_free(t);
+}
+
 static void test_bad_input(void)
 {
   struct di_sphere_table *t = (void *)1;
@@ -287,6 +322,7 @@ int main(void)
   test_orthonormal();
   test_traction();
   test_surface();
+  test_csv();
   test_bad_input();
   return test_summary();
 }
