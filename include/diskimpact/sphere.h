@@ -86,6 +86,35 @@ void di_sphere_mode_surface(const struct di_sphere_mode *m, double theta, double
  * written or a negative status. */
 int di_sphere_ritz(int family, int l, double sigma, int nbasis, int nev, double *omega, struct di_error *err);
 
+/* ---- the axisymmetric sphere on a wall (src/sphere/modal3d.c, docs/sphere.md §7) ----
+ * A normal impact at T = 0: COM height y0 + the m = 0 spheroidal modes.
+ * Internal units R = M = c = 1 with c = sqrt(Y/rho) the bar speed (as the
+ * 2D model B), so omega_j = omega_ct c_t/c = omega_ct / sqrt(2 (1 + sigma)).
+ * H = P0^2/2 + sum_j (P_j^2 + omega_j^2 Q_j^2)/2 + W0 int exp(-a0 y) dOmega over
+ * the lower hemisphere, W0 = M c^2 a0 R / (4 pi); q[0] = y0, q[1..N] = Q_j.
+ * Model descriptor name "modal-sphere" (not registered in di_models[]). */
+struct di_model;
+extern const struct di_model di_model_modal_sphere;
+
+struct di_sphere_modal_params {
+  int lmax;             /* highest degree l of the m = 0 spheroidal modes kept (>= 0) */
+  double wmax;          /* cutoff on omega R / c_t (> 0) */
+  double sigma;         /* Poisson's ratio in (-1, 0.5) */
+  double a0;            /* wall stiffness in 1/R (> 0) */
+  int npanel;           /* Gauss-Legendre panels (8 nodes each) on theta in [0, pi/2]; 0 = automatic */
+};
+
+struct di_sphere_modal;
+int di_sphere_modal_create(const struct di_sphere_modal_params *par, struct di_sphere_modal **out, struct di_error *err);
+void di_sphere_modal_free(struct di_sphere_modal *m);
+int di_sphere_modal_nmodes(const struct di_sphere_modal *m);
+int di_sphere_modal_nnodes(const struct di_sphere_modal *m);
+/* The j-th mode of the body (0-based, j < nmodes). */
+const struct di_sphere_mode *di_sphere_modal_mode(const struct di_sphere_modal *m, int j);
+/* Height of the surface point at material polar angle theta (from the
+ * downward axis) for coordinates q (the exact field, no quadrature). */
+double di_sphere_modal_height(const struct di_sphere_modal *m, const double *q, double theta);
+
 /* The mode table as CSV (di_table_begin: names, provenance, '#' parameters, data). */
 int di_sphere_modes_write_csv(FILE *fp, const struct di_sphere_table *t, int argc, char **argv);
 
