@@ -8,6 +8,7 @@
  * on a rigid flat). */
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_integration.h>
+#include <lapacke.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -66,13 +67,13 @@ static void test_wall_integral(void)
     double om = di_sphere_modal_mode(m, j)->omega_ct / sqrt(2.0 * (1.0 + sigma));
     el += 0.5 * om * om * q[1 + j] * q[1 + j];
   }
-  double V = b->model->energy(b, q, p, w) - el, I, ierr;
+  double V = b->model->energy(b, q, p, w) - el, Iq, ierr;
   struct hq h = { m, q, a0 };
   gsl_function F = { cap_integrand, &h };
   gsl_integration_workspace *ws = gsl_integration_workspace_alloc(20000);
-  gsl_integration_qag(&F, 0.0, 0.5 * M_PI, 0.0, 1e-13, 20000, GSL_INTEG_GAUSS61, ws, &I, &ierr);
+  gsl_integration_qag(&F, 0.0, 0.5 * M_PI, 0.0, 1e-13, 20000, GSL_INTEG_GAUSS61, ws, &Iq, &ierr);
   gsl_integration_workspace_free(ws);
-  test_rel(V, a0 / (4.0 * M_PI) * I, 1e-10, "wall energy: harmonics + panel quadrature = QAG over the exact surface height");
+  test_rel(V, a0 / (4.0 * M_PI) * Iq, 1e-10, "wall energy: harmonics + panel quadrature = QAG over the exact surface height");
   b->model->force(b, q, f, w);
   double worst = 0.0;
   for (int j = 0; j < n; j++) {
@@ -250,6 +251,64 @@ static void test_hertz(void)
   test_true(fabs(dev[1]) < fabs(dev[0]), "the contact time approaches Hertz's as v decreases (quasi-static limit)");
 }
 
+/* Newton step of the static balance omega_j^2 Q_j = f_j(Q) at fixed COM
+ * height (the COM held: the balancing load is the uniform d'Alembert body
+ * force of a quasi-static impact), Jacobian by differences of the forces.
+ * Returns the residual norm before the step. */
+static double static_newton(const struct di_body *b, double *q, const double *om2, double *J, double *r, int *piv, double *f,
+                            double *f2, double *w)
+{
+  const int N = (int)b->n - 1;
+  b->model->force(b, q, f, w);
+  double rn = 0.0;
+  for (int j = 0; j < N; j++) {
+    r[j] = om2[j] * q[1 + j] - f[1 + j];
+    rn += r[j] * r[j];
+  }
+  for (int k = 0; k < N; k++) {
+    const double h = 1e-9, s = q[1 + k];
+    q[1 + k] = s + h;
+    b->model->force(b, q, f2, w);
+    q[1 + k] = s;
+    for (int j = 0; j < N; j++) J[(size_t)j * N + k] = (j == k ? om2[j] : 0.0) - (f2[1 + j] - f[1 + j]) / h;
+  }
+  if (LAPACKE_dgesv(LAPACK_ROW_MAJOR, N, 1, J, N, piv, r, 1) == 0)
+    for (int j = 0; j < N; j++) q[1 + j] -= r[j];
+  return sqrt(rn);
+}
+
+/* Statics: press the sphere (lmax 30) 0.04 R into the wall by continuation in
+ * the COM height; the own compression h = R - (y_com - y_min) against
+ * Hertz + the Boussinesq centre correction at the same total force. */
+static void test_static(void)
+{
+  const double sigma = 1.0 / 3.0, Y = 3.0 / (4.0 * M_PI), Es = Y / (1.0 - sigma * sigma);
+  struct di_sphere_modal *m = make(30, 30.0, sigma, 5000.0, 0);
+  const struct di_body *b = (const struct di_body *)m;
+  const int n = (int)b->n, N = n - 1;
+  double *q = calloc(n, sizeof(double)), *f = calloc(n, sizeof(double)), *f2 = calloc(n, sizeof(double));
+  double *w = calloc(b->model->work_size(b), sizeof(double)), *J = malloc(sizeof(double) * N * N), *r = malloc(sizeof(double) * N);
+  double *om2 = malloc(sizeof(double) * N);
+  int *piv = malloc(sizeof(int) * N);
+  for (int j = 0; j < N; j++) om2[j] = pow(di_sphere_modal_mode(m, j)->omega_ct, 2) / (2.0 * (1.0 + sigma));
+  double res = 0.0;
+  for (q[0] = 1.0; q[0] > 0.96 + 1e-12;) {
+    q[0] = fmax(0.96, q[0] - 1e-3);
+    for (int it = 0; it < 30 && (res = static_newton(b, q, om2, J, r, piv, f, f2, w)) > 1e-13; it++) {}
+  }
+  b->model->force(b, q, f, w);
+  struct di_wall wo;
+  b->model->wall(b, q, &wo);
+  const double F = f[0], h = 1.0 - (q[0] - wo.ymin), hH = pow(3.0 * F / (4.0 * Es), 2.0 / 3.0);
+  const double hB = hH - (1.0 + sigma) * (3.0 - 2.0 * sigma) / (2.0 * M_PI * Y) * F;
+  char what[260];
+  snprintf(what, sizeof what, "static: force %.4e, own compression %.5f vs Hertz + Boussinesq %.5f (%+.1f %%, tol 5 %%; plain Hertz "
+           "%.5f, %+.0f %%), balance residual %.1e", F, h, hB, 100 * (h / hB - 1), hH, 100 * (h / hH - 1), res);
+  test_true(fabs(h / hB - 1.0) < 0.05 && res < 1e-10, what);
+  free(q); free(f); free(f2); free(w); free(J); free(r); free(om2); free(piv);
+  di_sphere_modal_free(m);
+}
+
 static void test_refusals(void)
 {
   struct di_sphere_modal *m = make(4, 8.0, 0.3, 500.0, 0);
@@ -279,6 +338,7 @@ int main(void)
   test_quadrature();
   test_stiff();
   test_hertz();
+  test_static();
   test_refusals();
   return test_summary();
 }
