@@ -311,6 +311,13 @@ static void test_static(void)
 
 static void test_refusals(void)
 {
+  struct di_sphere_modal_params def;
+  di_sphere_modal_params_default(&def);
+  struct di_sphere_modal *md;
+  struct di_error e0 = { 0 };
+  test_true(di_sphere_modal_create(&def, &md, &e0) == DI_OK && di_sphere_modal_nmodes(md) > 100,
+            "defaults build a body (lmax 30, omega R/c_t <= 30: > 100 m = 0 modes)");
+  if (e0.code == 0) di_sphere_modal_free(md);
   struct di_sphere_modal *m = make(4, 8.0, 0.3, 500.0, 0);
   struct di_impact_opts o;
   di_impact_opts_default(&o);

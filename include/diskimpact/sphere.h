@@ -104,6 +104,9 @@ struct di_sphere_modal_params {
   int npanel;           /* Gauss-Legendre panels (8 nodes each) on theta in [0, pi/2]; 0 = automatic */
 };
 
+/* Defaults: lmax 30, wmax 30, sigma 1/3, a0 500 (1/R), npanel 0 (automatic). */
+void di_sphere_modal_params_default(struct di_sphere_modal_params *par);
+
 struct di_sphere_modal;
 int di_sphere_modal_create(const struct di_sphere_modal_params *par, struct di_sphere_modal **out, struct di_error *err);
 void di_sphere_modal_free(struct di_sphere_modal *m);

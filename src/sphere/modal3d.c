@@ -90,6 +90,11 @@ static int min_npanel(int lmax, double a0)
   return (int)ceil(0.5 * M_PI / h);
 }
 
+void di_sphere_modal_params_default(struct di_sphere_modal_params *par)
+{
+  *par = (struct di_sphere_modal_params){ .lmax = 30, .wmax = 30.0, .sigma = 1.0 / 3.0, .a0 = 500.0, .npanel = 0 };
+}
+
 static int check_params(const struct di_sphere_modal_params *par, struct di_error *err)
 {
   if (par->lmax < 0 || par->lmax > 200) return DI_FAIL(err, DI_EINVAL, "--lmax must be a whole number from 0 to 200, got %d", par->lmax);
