@@ -212,7 +212,7 @@ void di_sphere_mode_surface(const struct di_sphere_mode *m, double theta, double
 static double norm2(const struct di_sphere_mode *m, double sigma)
 {
   const double L = (double)m->l * (m->l + 1);
-  const int nq = 48 + 2 * (int)ceil(m->omega_ct);
+  const int nq = 40 + (int)ceil(1.25 * m->omega_ct);
   gsl_integration_glfixed_table *g = gsl_integration_glfixed_table_alloc((size_t)nq);
   if (!g) return NAN;
   double s = 0.0;
@@ -318,19 +318,27 @@ static int mode_cmp(const void *a, const void *b)
 }
 
 /* Grid values of both families for every l at x (NaN below di_sphere_xlo):
- * the same point-wise Bessel values as the functions Brent polishes (GSL's
- * j_l arrays fail there: Steed's method returns NaN for l >> x, the
- * recurrence array underflows as a whole), so a bracket is always one.
- * f[2 l] spheroidal, f[2 l + 1] torsional. */
-static void grid_column(int lmax, double x, double sigma, double *f)
+ * the same point-wise GSL values as the functions Brent polishes (GSL's
+ * j_l arrays fail here: Steed's method returns NaN for l >> x, the
+ * recurrence array underflows as a whole), so a bracket is always one;
+ * each j_l serves as j_l of degree l and as j_{l+1} of degree l - 1.
+ * f[2 l] spheroidal, f[2 l + 1] torsional; jk, jK hold lmax + 2 doubles. */
+static void grid_column(int lmax, double x, double sigma, double *jk, double *jK, double *f)
 {
   const double k = x / di_sphere_ratio_lt(sigma);
+  int lact = -1;   /* active degrees are a prefix 0..lact */
+  while (lact < lmax && x >= di_sphere_xlo(lact + 1)) lact++;
+  for (int l = 0; l <= lact + 1; l++) {
+    gsl_sf_result r;
+    jk[l] = gsl_sf_bessel_jl_e(l, k, &r) ? 0.0 : r.val;
+    jK[l] = gsl_sf_bessel_jl_e(l, x, &r) ? 0.0 : r.val;
+  }
   for (int l = 0; l <= lmax; l++) {
     f[2 * l] = f[2 * l + 1] = NAN;
-    if (x < di_sphere_xlo(l)) continue;
-    double a, a1, b, b1;
-    bessel2(l, k, &a, &a1);
-    bessel2(l, x, &b, &b1);
+    if (l > lact) continue;
+    double a = jk[l], a1 = jk[l + 1], b = jK[l], b1 = jK[l + 1];
+    jnormalise(l, k, &a, &a1);
+    jnormalise(l, x, &b, &b1);
     f[2 * l] = freqfun_j(l, x, sigma, a, a1, b, b1);
     if (l >= 1) f[2 * l + 1] = torsfun_j(l, x, b, b1);
   }
@@ -384,19 +392,19 @@ int di_sphere_modes_build(int lmax, double xmax, double sigma, double dx, struct
   if (dx == 0.0) dx = 0.01;
   const int nl = 2 * (lmax + 1);
   struct di_sphere_table *t = calloc(1, sizeof *t);
-  double *buf = malloc(sizeof(double) * (size_t)(2 * nl));
+  double *buf = malloc(sizeof(double) * (size_t)(2 * nl + 2 * (lmax + 2)));
   gsl_root_fsolver *solver = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
   int cap = 0, rc = DI_OK;
   if (!t || !buf || !solver) { rc = DI_FAIL(err, DI_ENOMEM, "out of memory for the sphere mode table"); goto out; }
   t->sigma = sigma;
   t->lmax = lmax;
   t->xmax = xmax;
-  double *fa = buf, *fb = buf + nl;
+  double *fa = buf, *fb = buf + nl, *jk = fb + nl, *jK = jk + lmax + 2;
   const int nx = (int)ceil(xmax / dx);
-  grid_column(lmax, 0.5 * dx, sigma, fa);
+  grid_column(lmax, 0.5 * dx, sigma, jk, jK, fa);
   for (int i = 1; i <= nx; i++) {
     double xa = i == 1 ? 0.5 * dx : (i - 1) * dx, xb = fmin(i * dx, xmax);
-    grid_column(lmax, xb, sigma, fb);
+    grid_column(lmax, xb, sigma, jk, jK, fb);
     if ((rc = roots_between(t, &cap, solver, xa, xb, fa, fb, err))) goto out;
     memcpy(fa, fb, sizeof(double) * (size_t)nl);
   }
