@@ -147,7 +147,7 @@ static void test_counts(void)
     int bad = 0, total = 0, deg = 0;
     for (int fam = 0; fam < 2; fam++)
       for (int l = 0; l <= 40; l++) {
-        int grid = fam == 1 && l == 0 ? 0 : di_sphere_count_grid(fam, l, 40.0, SIGMAS[is], 0.25 * di_sphere_xlo(l) + 0.01, 0.0025);
+        int grid = di_sphere_count_grid(fam, l, 40.0, SIGMAS[is], 0.25 * di_sphere_xlo(l) + 0.01, 0.0025);
         int tab = 0;
         for (int i = 0; i < t->count; i++) tab += t->mode[i].family == fam && t->mode[i].l == l;
         if (grid != tab) { bad++; printf("  family %d l %d: grid %d table %d\n", fam, l, grid, tab); }

@@ -122,6 +122,7 @@ static double family_fun(int family, int l, double x, double sigma)
 int di_sphere_count_grid(int family, int l, double xmax, double sigma, double xl, double dx)
 {
   int count = 0;
+  if (family == DI_SPHERE_TORSIONAL && l == 0) return 0;   /* no torsional field of degree 0 */
   double fa = family_fun(family, l, xl, sigma);
   for (double xa = xl; xa < xmax;) {
     double xb = fmin(xa + dx, xmax);
