@@ -26,7 +26,8 @@ struct di_modal_params {
  * excites; a thermal sample excites the other parity too (docs/thermal.md). */
 enum di_modal_parity_set {
   DI_MODAL_COS = 0,     /* cos parity only: the paper's model (N = 437 for nmax = kmax = 30) */
-  DI_MODAL_ALL = 1      /* cos parity + its sin partner for every n >= 1 + the n = 0 torsional modes */
+  DI_MODAL_ALL = 1,     /* cos parity + its sin partner for every n >= 1 + the n = 0 torsional modes */
+  DI_MODAL_AUTO = 2     /* all iff the run's temperature > 0 (di_body_params_resolve); cos when built unresolved */
 };
 
 /* Tail cut of the wall quadrature: nodes whose rim height is provably more

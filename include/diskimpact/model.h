@@ -26,6 +26,9 @@
 struct di_model;
 struct di_rng;
 struct di_scheme;
+struct di_param;
+struct di_body_estimate;
+struct di_lattice_residual;
 
 /* Every coordinate array (q, p, f and integrator stage copies) is allocated
  * with DI_PAD zero doubles past its n entries, so kernels may run whole SIMD
@@ -62,6 +65,14 @@ struct di_init {
   int keep_drift;       /* T>0: 0 = remove the sample's COM drift (impact speed exactly v), 1 = keep it */
 };
 
+/* One mass point of a body (model point hook), in internal units. */
+struct di_point {
+  double x, y;          /* position */
+  double vx, vy;        /* velocity */
+  double x0, y0;        /* rest site */
+  int rim;              /* 1 for a rim point */
+};
+
 /* Per-run state. q, p, f are owned by the run (di_state_alloc/free). */
 struct di_state {
   double t;             /* time, internal units */
@@ -89,6 +100,28 @@ struct di_model {
   int (*scheme_check)(const struct di_scheme *sc, struct di_error *err);
   /* Points or modes of a body (di_body_size). */
   int (*size)(const struct di_body *b);
+  /* ---- parameters and construction (diskimpact/param.h, body.h) ---- */
+  const char *body;           /* body shape, the --body value: "disk" (3D models: "sphere") */
+  const struct di_param *params;  /* field table of the model's params struct (NULL-name terminated) */
+  size_t params_size;         /* sizeof that struct */
+  size_t params_offset;       /* where it lives in struct di_body_params (a new model: offsetof(..., any)) */
+  /* Build a body from a params struct of this model (di_body_create). */
+  int (*create)(const void *params, struct di_body **out, struct di_error *err);
+  /* Upper estimates of a body's size before it is built (resource limits). */
+  void (*estimate)(const void *params, struct di_body_estimate *e);
+  /* Optional cross-field rules that need the run (NULL = none): model B's
+   * parity auto becomes all iff temperature > 0 (internal energy units). */
+  void (*params_resolve)(void *params, double temperature);
+  /* JSON key of the defects() count ("plastic_flips"); NULL when defects is NULL. */
+  const char *defects_key;
+  /* ---- optional outputs (NULL = the model has none) ---- */
+  /* Mass points of a body for point dumps (LAMMPS, final positions): their
+   * number, and point i at (q, p) with its rest site and rim flag. */
+  int (*points)(const struct di_body *b);
+  void (*point)(const struct di_body *b, const double *q, const double *p, int i, struct di_point *pt);
+  /* Residual deformation at q after the rigid motion is removed (diskimpact/lattice.h). */
+  int (*residual)(const struct di_body *b, const double *q, double bond_tol, struct di_lattice_residual *r,
+                  struct di_error *err);
   /* scratch doubles one state needs for force() */
   size_t (*work_size)(const struct di_body *b);
   void (*free)(struct di_body *b);

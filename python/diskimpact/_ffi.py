@@ -28,7 +28,8 @@ struct di_body {
 enum di_spring_law { DI_SPRINGS_NONLINEAR = 0, DI_SPRINGS_LINEAR = 1 };
 struct di_lattice_params { double radius; double theta; double a0; int wall; double kappa_disorder; uint64_t disorder_seed; int springs; };
 struct di_modal_params { int nmax; double kmax; double sigma; double a0; int nquad; int blas; int parity; };
-struct di_body_params { const struct di_model *model; struct di_lattice_params lattice; struct di_modal_params modal; };
+struct di_body_params { const struct di_model *model; struct di_lattice_params lattice; struct di_modal_params modal;
+  union { double d; uint64_t u; void *ptr; unsigned char bytes[256]; } any; };
 int di_body_create(const struct di_body_params *par, struct di_body **out, struct di_error *err);
 int di_body_size(const struct di_body *b);
 void di_body_free(struct di_body *b);

@@ -1,10 +1,37 @@
-/* Model registry and body factory. */
+/* Model registry and body factory: nothing here names a model. */
 #include "diskimpact/body.h"
 
 #include <math.h>
 #include <string.h>
 
-const struct di_model *const di_models[] = { &di_model_lattice, &di_model_modal, NULL };
+#define DI_MODELS_MAX 16
+
+/* The registry: adding a library model is one line here. */
+const struct di_model *di_models[DI_MODELS_MAX + 1] = {
+  &di_model_lattice,
+  &di_model_modal,
+  NULL,
+};
+
+int di_model_register(const struct di_model *m, struct di_error *err)
+{
+  int n = 0;
+  for (; di_models[n]; n++)
+    if (di_models[n] == m) return DI_OK;
+    else if (strcmp(di_models[n]->name, m->name) == 0)
+      return DI_FAIL(err, DI_EINVAL, "model: the name '%s' is registered already", m->name);
+  if (m->params_size > DI_PARAMS_MAX && m->params_offset == offsetof(struct di_body_params, any))
+    return DI_FAIL(err, DI_EINVAL, "model %s: its params take %zu bytes, more than DI_PARAMS_MAX = %d", m->name,
+                   m->params_size, DI_PARAMS_MAX);
+  if (m->params_offset + m->params_size > sizeof(struct di_body_params))
+    return DI_FAIL(err, DI_EINVAL, "model %s: params_offset %zu + size %zu lie outside struct di_body_params", m->name,
+                   m->params_offset, m->params_size);
+  if (!m->create || !m->body) return DI_FAIL(err, DI_EINVAL, "model %s: no create hook or body shape", m->name);
+  if (n >= DI_MODELS_MAX) return DI_FAIL(err, DI_EINVAL, "model: the registry is full (%d models)", DI_MODELS_MAX);
+  di_models[n] = m;
+  di_models[n + 1] = NULL;
+  return DI_OK;
+}
 
 const struct di_model *di_model_find(const char *name)
 {
@@ -13,24 +40,85 @@ const struct di_model *di_model_find(const char *name)
   return NULL;
 }
 
+static void join(char *buf, size_t n, const char *word)
+{
+  size_t len = strlen(buf);
+  if (len) snprintf(buf + len, n - len, "|%s", word);
+  else snprintf(buf, n, "%s", word);
+}
+
+const char *di_model_names(const char *body)
+{
+  static char buf[256];
+  buf[0] = '\0';
+  for (int i = 0; di_models[i]; i++)
+    if (!body || strcmp(di_models[i]->body, body) == 0) join(buf, sizeof buf, di_models[i]->name);
+  return buf;
+}
+
+const char *di_body_names(void)
+{
+  static char buf[256];
+  buf[0] = '\0';
+  for (int i = 0; di_models[i]; i++) {
+    int seen = 0;
+    for (int j = 0; j < i; j++) seen |= strcmp(di_models[j]->body, di_models[i]->body) == 0;
+    if (!seen) join(buf, sizeof buf, di_models[i]->body);
+  }
+  return buf;
+}
+
+const struct di_model *di_model_lookup(const char *model, const char *body, struct di_error *err)
+{
+  if (model) {
+    const struct di_model *m = di_model_find(model);
+    if (!m) return DI_FAIL(err, DI_EINVAL, "model: '%s' is not accepted; expected %s", model, di_model_names(NULL)), NULL;
+    if (body && strcmp(m->body, body) != 0)
+      return DI_FAIL(err, DI_EINVAL, "body: model %s is a %s, not a %s; for body %s use model %s", model, m->body, body, body,
+                     *di_model_names(body) ? di_model_names(body) : "(none registered yet)"), NULL;
+    return m;
+  }
+  const char *want = body ? body : "disk";
+  for (int i = 0; di_models[i]; i++)
+    if (strcmp(di_models[i]->body, want) == 0) return di_models[i];
+  DI_FAIL(err, DI_EINVAL, "body: '%s' is not accepted: no model of that body shape is registered (bodies: %s)", want,
+          di_body_names());
+  return NULL;
+}
+
+void *di_body_params_data(struct di_body_params *bp) { return (char *)bp + bp->model->params_offset; }
+
+const void *di_body_params_cdata(const struct di_body_params *bp) { return (const char *)bp + bp->model->params_offset; }
+
+int di_body_params_set(struct di_body_params *bp, const char *name, const char *value, struct di_error *err)
+{
+  return di_param_set(bp->model->params, di_body_params_data(bp), name, value, err);
+}
+
+void di_body_params_resolve(struct di_body_params *bp, double temperature)
+{
+  if (bp->model->params_resolve) bp->model->params_resolve(di_body_params_data(bp), temperature);
+}
+
+void di_body_params_json(FILE *fp, const struct di_body_params *bp)
+{
+  di_params_json(fp, bp->model->params, di_body_params_cdata(bp));
+}
+
+uint64_t di_body_params_hash(const struct di_body_params *bp, uint64_t h)
+{
+  for (const char *s = bp->model->name; *s; s++) {
+    h ^= (unsigned char)*s;
+    h *= 1099511628211ull;
+  }
+  return di_params_hash(bp->model->params, di_body_params_cdata(bp), h);
+}
+
 int di_body_create(const struct di_body_params *par, struct di_body **out, struct di_error *err)
 {
   *out = NULL;
-  if (par->model == &di_model_lattice) {
-    struct di_lattice *L;
-    int rc = di_lattice_create(&par->lattice, &L, err);
-    if (rc) return rc;
-    *out = (struct di_body *)L;
-    return DI_OK;
-  }
-  if (par->model == &di_model_modal) {
-    struct di_modal *M;
-    int rc = di_modal_create(&par->modal, &M, err);
-    if (rc) return rc;
-    *out = (struct di_body *)M;
-    return DI_OK;
-  }
-  return DI_FAIL(err, DI_EINVAL, "unknown model");
+  if (!par->model || !par->model->create) return DI_FAIL(err, DI_EINVAL, "model: none given");
+  return par->model->create(di_body_params_cdata(par), out, err);
 }
 
 int di_body_size(const struct di_body *b) { return b->model->size(b); }
@@ -50,21 +138,6 @@ const struct di_scheme *di_model_default_scheme(const struct di_model *m) { retu
 void di_body_params_estimate(const struct di_body_params *par, struct di_body_estimate *e)
 {
   memset(e, 0, sizeof *e);
-  if (par->model == &di_model_lattice) {
-    /* triangular lattice, sites within R: N ~ (2 pi / sqrt 3) R^2 plus the rim */
-    const double R = par->lattice.radius, N = 2.0 * M_PI / sqrt(3.0) * R * R + 2.0 * M_PI * R + 1.0;
-    e->coords = 2.0 * N;
-    e->bytes = 160.0 * N;   /* topology, rest sites, triangles, spring tables (lattice.c) */
-    e->radius = R;          /* internal units: d0, c = d0 sqrt(kappa/m) = 1 */
-    e->c = 1.0;
-  } else {
-    const struct di_modal_params *M = &par->modal;
-    /* at most ~ 3 kmax/pi + 2 radial orders per n (both wave families), two parities */
-    const double modes = (M->nmax + 1.0) * (3.0 * M->kmax / M_PI + 2.0) * (M->parity == DI_MODAL_ALL ? 2.0 : 1.0);
-    const double nq = M->nquad > 0 ? M->nquad : 64.0 * (M->nmax + 2.0) + 8.0 * sqrt(M->a0 > 0 ? M->a0 : 1.0);
-    e->coords = 2.0 * modes + 4.0;
-    e->bytes = 200.0 * modes + 16.0 * nq * (M->nmax + 2.0);
-    e->radius = 1.0;        /* internal units R = c = 1 */
-    e->c = 1.0;
-  }
+  e->radius = e->c = 1.0;
+  if (par->model->estimate) par->model->estimate(di_body_params_cdata(par), e);
 }

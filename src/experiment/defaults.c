@@ -14,22 +14,12 @@
 void di_body_params_default(struct di_body_params *bp, const struct di_model *model)
 {
   memset(bp, 0, sizeof *bp);
-  bp->model = model ? model : &di_model_lattice;
-  struct di_lattice_params *L = &bp->lattice;
-  L->radius = 20.0;
-  L->theta = 0.0;
-  L->a0 = 100.0;
-  L->wall = DI_WALL_ALL;
-  L->kappa_disorder = 0.0;
-  L->disorder_seed = 1;
-  struct di_modal_params *M = &bp->modal;
-  M->nmax = 30;
-  M->kmax = 30.0;
-  M->sigma = 1.0 / 3.0;
-  M->a0 = 500.0;
-  M->nquad = 0;
-  M->blas = 0;
-  M->parity = DI_MODAL_COS;
+  /* every registered model's defaults (callers may fill .lattice and .modal by
+   * hand after choosing either), the chosen one last: models sharing `any` */
+  for (int i = 0; di_models[i]; i++)
+    di_params_default(di_models[i]->params, (char *)bp + di_models[i]->params_offset);
+  bp->model = model ? model : di_models[0];
+  di_params_default(bp->model->params, di_body_params_data(bp));
 }
 
 int di_impact_opts_model_default(struct di_impact_opts *o, const struct di_model *model,
@@ -56,6 +46,7 @@ size_t di_abi_sizeof(const char *s)
   DI_ABI(di_lattice_params)
   DI_ABI(di_modal_params)
   DI_ABI(di_body_params)
+  DI_ABI(di_param)
   DI_ABI(di_impact_opts)
   DI_ABI(di_impact_result)
   DI_ABI(di_sweep_spec)

@@ -627,6 +627,8 @@ static int lat_size(const struct di_body *b) { return LAT(b)->npoints; }
 
 static void lat_free(struct di_body *b) { di_lattice_free((struct di_lattice *)b); }
 
+#include "params.h"   /* DI_LATTICE_DESCRIPTOR_PARAMS */
+
 const struct di_model di_model_lattice = {
   .name = "lattice",
   .doc = "model A: triangular lattice of mass points with nearest-neighbour springs",
@@ -636,6 +638,7 @@ const struct di_model di_model_lattice = {
   .time_unit = "sqrt(m/kappa)",
   .energy_unit = "m c^2",
   .default_scheme = "rk4",
+  DI_LATTICE_DESCRIPTOR_PARAMS,
   .size = lat_size,
   .work_size = lat_work_size,
   .free = lat_free,

@@ -120,13 +120,13 @@ int di_lattice_create(const struct di_lattice_params *par, struct di_lattice **o
 {
   *out = NULL;
   if (!(par->radius >= 2.0) || !isfinite(par->radius) || par->radius > 2000.0)
-    return DI_FAIL(err, DI_EINVAL, "--radius must be a number in [2, 2000] (units of d0), got %g", par->radius);
+    return DI_FAIL(err, DI_EINVAL, "radius must be a number in [2, 2000] (units of d0), got %g", par->radius);
   if (!(par->a0 > 0.0) || !isfinite(par->a0))
-    return DI_FAIL(err, DI_EINVAL, "--a0 must be a positive number (units of 1/d0), got %g", par->a0);
+    return DI_FAIL(err, DI_EINVAL, "a0 must be a positive number (units of 1/d0), got %g", par->a0);
   if (!(par->kappa_disorder >= 0.0 && par->kappa_disorder < 1.0))
-    return DI_FAIL(err, DI_EINVAL, "--kappa-disorder must be in [0, 1), got %g", par->kappa_disorder);
+    return DI_FAIL(err, DI_EINVAL, "kappa-disorder must be in [0, 1), got %g", par->kappa_disorder);
   if (par->springs != DI_SPRINGS_NONLINEAR && par->springs != DI_SPRINGS_LINEAR)
-    return DI_FAIL(err, DI_EINVAL, "--springs must be linear or nonlinear");
+    return DI_FAIL(err, DI_EINVAL, "springs must be linear or nonlinear");
 
   struct di_lattice *L = calloc(1, sizeof *L);
   struct rows rw = { 0 };

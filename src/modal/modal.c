@@ -104,18 +104,18 @@ static int default_nquad(int nmax, double a0)
 int di_modal_create(const struct di_modal_params *par, struct di_modal **out, struct di_error *err)
 {
   *out = NULL;
-  if (par->nmax < 1 || par->nmax > 400) return DI_FAIL(err, DI_EINVAL, "--nmax must be a whole number from 1 to 400, got %d", par->nmax);
-  if (!(par->kmax > 0.0) || par->kmax > 400.0) return DI_FAIL(err, DI_EINVAL, "--kmax must be in (0, 400], got %g", par->kmax);
-  if (!(par->sigma > -1.0 && par->sigma < 1.0)) return DI_FAIL(err, DI_EINVAL, "--sigma must be strictly between -1 and 1, got %g", par->sigma);
-  if (!(par->a0 > 0.0) || !isfinite(par->a0)) return DI_FAIL(err, DI_EINVAL, "--a0 must be a positive number (1/R), got %g", par->a0);
+  if (par->nmax < 1 || par->nmax > 400) return DI_FAIL(err, DI_EINVAL, "nmax must be a whole number from 1 to 400, got %d", par->nmax);
+  if (!(par->kmax > 0.0) || par->kmax > 400.0) return DI_FAIL(err, DI_EINVAL, "kmax must be in (0, 400], got %g", par->kmax);
+  if (!(par->sigma > -1.0 && par->sigma < 1.0)) return DI_FAIL(err, DI_EINVAL, "sigma must be strictly between -1 and 1, got %g", par->sigma);
+  if (!(par->a0 > 0.0) || !isfinite(par->a0)) return DI_FAIL(err, DI_EINVAL, "a0 must be a positive number (1/R), got %g", par->a0);
   if (par->nquad < 0 || par->nquad == 1 || par->nquad > 200001)
-    return DI_FAIL(err, DI_EINVAL, "--nquad must be 0 (automatic) or from 3 to 200001, got %d", par->nquad);
+    return DI_FAIL(err, DI_EINVAL, "nquad must be 0 (automatic) or from 3 to 200001, got %d", par->nquad);
 
   struct di_modal *m = calloc(1, sizeof *m);
   if (!m) return DI_FAIL(err, DI_ENOMEM, "out of memory for the modal body");
   if (par->parity != DI_MODAL_COS && par->parity != DI_MODAL_ALL) {
     di_modal_free(m);
-    return DI_FAIL(err, DI_EINVAL, "--parity must be cos or all, got %d", par->parity);
+    return DI_FAIL(err, DI_EINVAL, "parity must be cos or all, got %d", par->parity);
   }
   const int all = par->parity == DI_MODAL_ALL;
   int rc = di_modes_build(par->nmax, par->kmax, par->sigma, all, 0.0, &m->tab, err);
@@ -140,7 +140,7 @@ int di_modal_create(const struct di_modal_params *par, struct di_modal **out, st
   }
   if (m->tab->count == 0) {
     di_modal_free(m);
-    return DI_FAIL(err, DI_EINVAL, "--kmax %g holds no vibration mode (the lowest has k_l R = 1.35 at sigma = 1/3); use a larger --kmax", par->kmax);
+    return DI_FAIL(err, DI_EINVAL, "kmax %g holds no vibration mode (the lowest has k_l R = 1.35 at sigma = 1/3); use a larger kmax", par->kmax);
   }
   m->par = *par;
   m->N = m->tab->count;
@@ -157,7 +157,7 @@ int di_modal_create(const struct di_modal_params *par, struct di_modal **out, st
     int nmin = ((int)ceil(M_PI / hmax) + 1) | 1;
     if (m->nq < nmin) {
       di_modal_free(m);
-      return DI_FAIL(err, DI_EINVAL, "--nquad %d is too coarse for --nmax %d and --a0 %g: at least %d rim nodes are needed (0 = automatic, %d)",
+      return DI_FAIL(err, DI_EINVAL, "nquad %d is too coarse for --nmax %d and --a0 %g: at least %d rim nodes are needed (0 = automatic, %d)",
                      par->nquad, par->nmax, par->a0, nmin, default_nquad(par->nmax, par->a0));
     }
   }
@@ -507,6 +507,8 @@ static int mod_scheme_check(const struct di_scheme *sc, struct di_error *err)
   return DI_OK;
 }
 
+#include "params.h"   /* DI_MODAL_DESCRIPTOR_PARAMS */
+
 const struct di_model di_model_modal = {
   .name = "modal",
   .doc = "model B: continuum disk in free-vibration modes (Gerl & Zippelius 1999)",
@@ -516,6 +518,7 @@ const struct di_model di_model_modal = {
   .time_unit = "R/c",
   .energy_unit = "M c^2",
   .default_scheme = "sym4",
+  DI_MODAL_DESCRIPTOR_PARAMS,
   .scheme_check = mod_scheme_check,
   .size = mod_size,
   .work_size = mod_work_size,
