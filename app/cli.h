@@ -12,7 +12,7 @@
 #include "diskimpact/impact.h"
 #include "diskimpact/integrate.h"
 
-#define CLI_MAXOPT 64
+#define CLI_MAXOPT 96
 
 struct cli_opt {
   const char *name;     /* without the leading "--" */
@@ -22,7 +22,8 @@ struct cli_opt {
 
 struct cli {
   const char *cmd;                  /* subcommand name */
-  const struct cli_opt *opts;       /* NULL-name terminated */
+  const struct cli_opt *opts;       /* NULL-name terminated: the command's table, CLI_MODEL_OPTS expanded */
+  struct cli_opt optv[CLI_MAXOPT];  /* storage of that expansion */
   const char *val[CLI_MAXOPT];      /* value or "1" for flags; NULL if absent */
   int argc;                         /* full argv, for provenance */
   char **argv;
@@ -65,39 +66,43 @@ double cli_num(struct cli *c, const char *name, double def, double lo, int lo_in
                const char *form);
 long cli_int(struct cli *c, const char *name, long def, long lo, long hi);
 uint64_t cli_u64(struct cli *c, const char *name, uint64_t def);
+/* Index of option `name` in c->opts, -1 if the command has none. */
+int cli_opt_index(const struct cli *c, const char *name);
+/* " (--config FILE:LINE)" when the option's value came from the options file, else "". */
+const char *cli_origin(const struct cli *c, const char *name);
+/* Read --config FILE into the options not given on the command line (app/cli_config.c). */
+int cli_read_config(struct cli *c, const char *path);
 /* Record an error on option `name` unless one is recorded already. */
 void cli_bad(struct cli *c, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 /* Print the recorded error (one line) and return its exit status. */
 int cli_fail(struct cli *c);
-/* Map a library status to an exit status after printing its message. */
+/* Map a library status to an exit status after printing its message; a
+ * message that starts with a parameter name ("radius must be ...") is shown
+ * with its option ("--radius must be ..."). */
 int cli_report(const char *cmd, const struct di_error *e);
 
-/* Options shared by every command that builds a body, in cli_opt form. */
-#define CLI_MODEL_OPTS                                                                                   \
-  { "model", "lattice|modal", "model A (lattice, default) or model B (modal)" },                       \
-  { "radius", "R", "model A: disk radius in d0 (default 20 -> 1459 points; >= 2)" },                   \
-  { "a0", "A", "wall stiffness: 1/d0 for model A (default 100), 1/R for model B (default 500)" },      \
-  { "wall", "all|rim", "model A: every point (default) or only rim points feel the wall" },           \
-  { "kappa-disorder", "S", "model A: spring constants uniform in [1-S, 1+S] (default 0)" },           \
-  { "springs", "nonlinear|linear", "model A: (|r_ij| - d0)^2 springs (default, the paper's) or linearised about the rest lattice" }, \
-  { "nmax", "N", "model B: highest angular order n (default 30)" },                                    \
-  { "kmax", "K", "model B: cutoff on k_l R (default 30)" },                                            \
-  { "modes", "437|1189", "model B preset: 437 = (nmax 30, kmax 30), 1189 = (50, 50)" },                \
-  { "sigma", "S", "model B: Poisson's ratio in (-1, 1) (default 1/3)" },                               \
-  { "nquad", "Q", "model B: rim quadrature points on the contact arc (default automatic)" },                 \
-  { "parity", "auto|cos|all", "model B modes: cos = the paper's parity only, all = + sin partners and torsion; auto (default): all iff --temperature > 0" }
+/* Options shared by every command that builds a body: a marker that
+ * cli_parse expands into --model, --body and every registered model's
+ * parameters (generated from the models' field tables, diskimpact/param.h). */
+#define CLI_MODEL_MARK "\001model-options"
+#define CLI_MODEL_OPTS { CLI_MODEL_MARK, NULL, NULL }
+/* An option whose metavariable or help is CLI_GENERATED gets them from the
+ * library tables (the scheme list, the models' units and default dt). */
+#define CLI_GENERATED "\001"
 
 #define CLI_RUN_OPTS                                                                                     \
-  { "integrator", "rk4|sym4|verlet|rkn4|bm4", "time stepper (default rk4 for model A, sym4 for B)" },  \
-  { "dt", "X", "time step: sqrt(m/kappa) for model A (rk4 1.6e-3, others 5e-3), R/c for model B (5e-3)" }, \
-  { "temperature", "T", "initial temperature: m c^2 (A) or M c^2 (B); default 0" },                    \
+  { "integrator", CLI_GENERATED, CLI_GENERATED },                                                      \
+  { "dt", "X", CLI_GENERATED },                                                                        \
+  { "temperature", "T", CLI_GENERATED },                                                               \
   { "keep-drift", NULL, "T > 0: keep the sample's COM drift (impact speed then not exactly v)" },      \
   { "seed", "S", "base seed of the random streams (default 1)" },                                      \
   { "contact-threshold", "F", "contact = wall force above F x peak (default 0.01)" },                  \
   { "energy-tol", "X", "relative energy error treated as numerical failure (default 0.01)" },                \
   { "max-memory", "MiB", "refuse a run whose estimated peak memory exceeds this (default half the physical memory)" }
 
-/* Fill body params from the model options; theta from --theta (degrees) if present. */
+/* Fill body params from --model/--body and the model's own options (theta
+ * from --theta in degrees where the command declares it); an option of
+ * another model is refused naming the model it applies to. */
 void cli_body_params(struct cli *c, struct di_body_params *bp);
 /* Fill integrator, dt, temperature, seed ... (v is set by the caller). */
 void cli_impact_opts(struct cli *c, const struct di_body_params *bp, struct di_impact_opts *o);

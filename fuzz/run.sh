@@ -22,7 +22,7 @@ cp "$root"/tests/fuzz_corpus/* "$work/corpus/"
 cp "$root"/fuzz/corpus/* "$work/corpus/" 2>/dev/null || true
 srcs=$(ls "$root"/src/*/*.c)
 "$CC" -O1 -g -fsanitize=fuzzer,address,undefined,float-cast-overflow -fno-sanitize-recover=undefined,float-cast-overflow -fno-omit-frame-pointer \
-  -fopenmp -I"$root/include" -I"$root/src" -I"$work/gen" $srcs "$root/app/cli.c" "$root/fuzz/fuzz_parsers.c" \
+  -fopenmp -I"$root/include" -I"$root/src" -I"$work/gen" $srcs "$root"/app/cli*.c "$root/fuzz/fuzz_parsers.c" \
   -o "$work/fuzz_parsers" -lgsl -lopenblas -llapacke -lm
 echo "fuzz/run.sh: fuzzing the parsers for $secs s"
 set +e

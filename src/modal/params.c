@@ -19,7 +19,7 @@ const struct di_param di_modal_param_table[] = {
     .form = "a positive cutoff on k_l R, at most 400", .doc = "cutoff on k_l R", .json = "kmax" },
   { .name = "sigma", .type = DI_PARAM_DOUBLE, .offset = MP(sigma), .def = "0.33333333333333331", .lo = -1.0,
     .hi = 0.999999, .metavar = "S", .form = "a Poisson's ratio strictly between -1 and 1",
-    .doc = "Poisson's ratio in (-1, 1) (default 1/3)", .json = "sigma" },
+    .doc = "Poisson's ratio in (-1, 1) (1/3)", .json = "sigma" },
   { .name = "a0", .type = DI_PARAM_DOUBLE, .offset = MP(a0), .def = "500", .lo = 0.0, .hi = 1e6, .unit = "1/R",
     .metavar = "A", .form = "a positive number (1/R)", .doc = "wall stiffness", .json = "a0" },
   { .name = "nquad", .type = DI_PARAM_INT, .offset = MP(nquad), .def = "0", .lo = 0, .hi = 1000000, .metavar = "Q",

@@ -1,0 +1,147 @@
+/* The options of a command that builds a body (cli.h): --model/--body and the
+ * chosen model's parameters through its field table, the run options, and
+ * the process plumbing (signals, memory limit). Nothing here names a model. */
+#include "cli.h"
+
+#include <math.h>
+#include <signal.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "diskimpact/defaults.h"
+#include "diskimpact/io.h"
+
+static void set_param(struct cli *c, struct di_body_params *bp, const char *name)
+{
+  struct di_error e = { 0 };
+  if (di_body_params_set(bp, name, cli_str(c, name, ""), &e)) cli_bad(c, "--%s%s", e.msg, cli_origin(c, name));
+}
+
+/* A preset (--modes) stands for other parameters: it cannot be combined with them. */
+static void set_presets(struct cli *c, struct di_body_params *bp)
+{
+  for (const struct di_param *d = bp->model->params; d && d->name; d++) {
+    if (d->type != DI_PARAM_PRESET || !cli_has(c, d->name)) continue;
+    for (int k = 0; d->choices[k]; k++)
+      for (const char *s = d->preset[k]; *s;) {
+        char name[64];
+        size_t ln = strcspn(s, "=");
+        snprintf(name, sizeof name, "%.*s", (int)(ln < 63 ? ln : 63), s);
+        if (cli_has(c, name)) cli_bad(c, "--%s cannot be combined with --%s (the preset sets it)", d->name, name);
+        s += ln;
+        s += strcspn(s, " ");
+        while (*s == ' ') s++;
+      }
+    set_param(c, bp, d->name);
+  }
+}
+
+/* An option given that belongs to other models only: "--nmax applies to --model modal only". */
+static void refuse_foreign(struct cli *c, const struct di_model *m)
+{
+  for (int i = 0; di_models[i]; i++)
+    for (const struct di_param *d = di_models[i]->params; d && d->name; d++) {
+      if ((d->flags & (DI_PARAM_SHARED | DI_PARAM_HIDDEN)) || di_param_find(m->params, d->name) || !cli_has(c, d->name))
+        continue;
+      char owners[200] = "";
+      for (int j = 0; di_models[j]; j++)
+        if (di_param_find(di_models[j]->params, d->name))
+          snprintf(owners + strlen(owners), sizeof owners - strlen(owners), "%s--model %s", *owners ? " or " : "",
+                   di_models[j]->name);
+      cli_bad(c, "--%s applies to %s only (not to model %s)", d->name, owners, m->name);
+    }
+}
+
+void cli_body_params(struct cli *c, struct di_body_params *bp)
+{
+  struct di_error e = { 0 };
+  const struct di_model *m = di_model_lookup(cli_str(c, "model", NULL), cli_str(c, "body", NULL), &e);
+  if (!m) {
+    cli_bad(c, "--%s", e.msg);
+    m = di_models[0];
+  }
+  di_body_params_default(bp, m);
+  set_presets(c, bp);
+  for (const struct di_param *d = m->params; d && d->name; d++)
+    if (d->type != DI_PARAM_PRESET && !(d->flags & DI_PARAM_HIDDEN) && cli_has(c, d->name)) set_param(c, bp, d->name);
+  refuse_foreign(c, m);
+  /* cross-field rules of the model (e.g. parity auto: all iff T > 0) */
+  const char *ts = cli_str(c, "temperature", NULL);
+  double T = 0.0;
+  if (!ts || di_parse_double(ts, &T)) T = 0.0;
+  di_body_params_resolve(bp, T);
+}
+
+void cli_impact_opts(struct cli *c, const struct di_body_params *bp, struct di_impact_opts *o)
+{
+  di_impact_opts_default(o);
+  const char *iname = cli_str(c, "integrator", bp->model->default_scheme);
+  o->scheme = di_scheme_find(iname);
+  if (!o->scheme) {
+    cli_bad(c, "--integrator: '%s' is not accepted; expected %s", iname, di_scheme_names());
+    o->scheme = di_model_default_scheme(bp->model);
+  }
+  struct di_error serr = { 0 };
+  if (di_model_scheme_check(bp->model, o->scheme, &serr)) cli_bad(c, "--integrator: %s", serr.msg);
+  double dt0 = di_model_dt_default(bp->model, o->scheme);
+  char dtform[96];
+  snprintf(dtform, sizeof dtform, "a positive time step in %s, at most 10", bp->model->time_unit);
+  o->dt = cli_num(c, "dt", dt0, 0.0, 0, 10.0, dtform);
+  /* critical takes --temperature LIST and parses it itself */
+  int kt = cli_opt_index(c, "temperature");
+  int tlist = kt >= 0 && c->opts[kt].arg && strcmp(c->opts[kt].arg, "LIST") == 0;
+  char tform[96];
+  snprintf(tform, sizeof tform, "a temperature >= 0 in %s", bp->model->energy_unit);
+  o->temperature = tlist ? 0.0 : cli_num(c, "temperature", 0.0, 0.0, 1, 1e3, tform);
+  o->keep_drift = cli_has(c, "keep-drift");
+  if (o->keep_drift && !tlist && !(o->temperature > 0.0))
+    cli_bad(c, "--keep-drift applies only with --temperature T > 0 (at T = 0 the disk has no thermal drift to keep)");
+  o->seed = cli_u64(c, "seed", 1);
+  o->contact_frac = cli_num(c, "contact-threshold", 0.01, 0.0, 0, 0.5, "a fraction of the peak force in (0, 0.5]");
+  o->energy_tol = cli_num(c, "energy-tol", 1e-2, 0.0, 0, 1.0, "a relative energy error in (0, 1]");
+}
+
+double cli_time_unit(const struct di_body *b) { return b->radius / b->c; }
+
+volatile sig_atomic_t cli_signal;
+static volatile sig_atomic_t g_cooperative;
+
+static void on_signal(int sig)
+{
+  static const char msg[] = "diskimpact: interrupted by a signal; no output written (temporary files removed), exit status 6\n";
+  if (g_cooperative && !cli_signal) {
+    cli_signal = sig;
+    return;
+  }
+  di_outfile_remove_temps();
+  ssize_t w = write(2, msg, sizeof msg - 1);
+  (void)w;
+  _exit(EXIT_INTERRUPTED);
+}
+
+void cli_signals(int cooperative)
+{
+  g_cooperative = cooperative;
+  struct sigaction sa;
+  memset(&sa, 0, sizeof sa);
+  sa.sa_handler = on_signal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, NULL);
+  sigaction(SIGTERM, &sa, NULL);
+  sigaction(SIGHUP, &sa, NULL);
+}
+
+int cli_cancelled(void *ctx)
+{
+  (void)ctx;
+  return cli_signal != 0;
+}
+
+double cli_max_memory(struct cli *c)
+{
+  long pages = sysconf(_SC_PHYS_PAGES), psz = sysconf(_SC_PAGESIZE);
+  double phys = pages > 0 && psz > 0 ? (double)pages * (double)psz : 4e9;
+  double def = 0.5 * phys / 1048576.0;   /* MiB: half the machine, room for the rest of it */
+  return cli_num(c, "max-memory", def, 0.0, 0, 1e9, "a memory limit in MiB, e.g. 4096 (default half the physical memory)") * 1048576.0;
+}
