@@ -155,16 +155,9 @@ static uint64_t fnv_str(uint64_t h, const char *fmt, ...)
 uint64_t di_sweep_fingerprint(const struct di_sweep_spec *s)
 {
   uint64_t h = 14695981039346656037ull;
-  const struct di_lattice_params *L = &s->body.lattice;
-  const struct di_modal_params *M = &s->body.modal;
   const struct di_impact_opts *o = &s->impact;
-  h = fnv_str(h, "diskimpact %s|model %s|", di_version(), s->body.model->name);
-  if (s->body.model == &di_model_lattice)
-    h = fnv_str(h, "R %a a0 %a wall %d kd %a kseed %llu|", L->radius, L->a0, L->wall, L->kappa_disorder,
-                (unsigned long long)L->disorder_seed);
-  else
-    h = fnv_str(h, "nmax %d kmax %a sigma %a a0 %a nquad %d parity %d blas %d|", M->nmax, M->kmax, M->sigma, M->a0,
-                M->nquad, M->parity, M->blas);
+  h = fnv_str(h, "diskimpact %s|", di_version());
+  h = di_body_params_hash(&s->body, h);   /* the model's name and every parameter of its table */
   h = fnv_str(h, "scheme %s dt %a T %a drift %d seed %llu gap %a end %a cf %a etol %a every %d tmax %a|",
               o->scheme->name, o->dt, o->temperature, o->keep_drift, (unsigned long long)o->seed, o->gap_eps,
               o->end_eps, o->contact_frac, o->energy_tol, o->energy_every, o->tmax);

@@ -4,6 +4,8 @@
 
 #include <math.h>
 #include <omp.h>
+#include <pthread.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -63,7 +65,22 @@ const struct di_scheme *di_scheme_find(const char *name)
   return NULL;
 }
 
-const char *di_scheme_names(void) { return "verlet|sym4|rkn4|bm4|rk4"; }
+static char scheme_names[128];
+
+static void names_build(void)
+{
+  size_t len = 0;
+  for (const struct di_scheme *s = di_schemes; s->name && len < sizeof scheme_names; s++)
+    len += (size_t)snprintf(scheme_names + len, sizeof scheme_names - len, "%s%s", len ? "|" : "", s->name);
+}
+
+/* Built once from di_schemes[] (thread-safe). */
+const char *di_scheme_names(void)
+{
+  static pthread_once_t once = PTHREAD_ONCE_INIT;
+  pthread_once(&once, names_build);
+  return scheme_names;
+}
 
 int di_stepper_init(struct di_stepper *st, const struct di_scheme *sc,
                     const struct di_body *b, struct di_error *err)
