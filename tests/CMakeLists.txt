@@ -19,6 +19,21 @@ foreach(src ${DI_C_TESTS})
   endif()
 endforeach()
 
+# A test model in its own directory (tests/<dir>/test_*.c): linked with the
+# other .c files of that directory (the toy model: docs/architecture.md).
+file(GLOB DI_DIR_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/test_*.c)
+foreach(src ${DI_DIR_TESTS})
+  get_filename_component(name ${src} NAME_WE)
+  get_filename_component(dir ${src} DIRECTORY)
+  file(GLOB extra CONFIGURE_DEPENDS ${dir}/*.c)
+  list(REMOVE_ITEM extra ${src})
+  add_executable(${name} ${src} ${extra})
+  target_include_directories(${name} PRIVATE ${dir} ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE diskimpact)
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES TIMEOUT 600 ENVIRONMENT "OMP_NUM_THREADS=2")
+endforeach()
+
 file(GLOB DI_SH_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli_*.sh)
 foreach(src ${DI_SH_TESTS})
   get_filename_component(name ${src} NAME_WE)
