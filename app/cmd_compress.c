@@ -103,7 +103,6 @@ int cmd_compress(int argc, char **argv)
   double emax = 0.0;
   for (int k = 0; k < r.samples; k++) emax = fmax(emax, r.energy_error[k]);
   const struct di_osc *m = &r.mean;
-  const int lattice = bp.model == &di_model_lattice;
 
   if (out) {
     struct di_outfile fo = { 0 };
@@ -119,13 +118,11 @@ int cmd_compress(int argc, char **argv)
     fclose(cs);
     di_table_begin(fp, cols, argc, argv);
     free(cols);
-    di_tprintf(fp, "# compress (Fig. 4): model %s, %s %d", b->model->name, lattice ? "points" : "modes", di_body_size(b));
-    if (lattice) di_tprintf(fp, ", radius %.17g d0, a0 %.17g /d0, wall %s, kappa-disorder %.17g (seed %llu)\n", bp.lattice.radius, bp.lattice.a0,
-                         bp.lattice.wall == DI_WALL_RIM ? "rim" : "all", bp.lattice.kappa_disorder, (unsigned long long)bp.lattice.disorder_seed);
-    else di_tprintf(fp, ", nmax %d, kmax %.17g, sigma %.17g, a0 %.17g /R, parity %s\n", bp.modal.nmax, bp.modal.kmax, bp.modal.sigma,
-                 bp.modal.a0, bp.modal.parity == DI_MODAL_ALL ? "all" : "cos");
+    di_tprintf(fp, "# compress (Fig. 4): model %s, %s %d, ", b->model->name, b->model->size_name, di_body_size(b));
+    di_body_params_text(fp, &bp);
+    di_tprintf(fp, "\n");
     di_tprintf(fp, "# g %.17g c^2/R, temperature %.17g (%s), samples %d, seed %llu, integrator %s, dt %.17g, tmax %.17g R/c, every %.17g R/c\n",
-            g, o.temperature, lattice ? "m c^2" : "M c^2", o.samples, (unsigned long long)o.seed, o.scheme->name, o.dt, tmax, every);
+            g, o.temperature, b->model->energy_unit, o.samples, (unsigned long long)o.seed, o.scheme->name, o.dt, tmax, every);
     di_tprintf(fp, "# start: at rest, undeformed disk where its wall force is %.17g x M g; max relative energy error %.3g\n", o.touch, emax);
     di_tprintf(fp, "# mean trace: y_eq %.17g R, period %.17g +- %.3g R/c (%d crossings), rigid 2 pi/sqrt(a0 g) %.17g, rigid+Hertz %.17g, "
                 "decay %.6g +- %.3g c/R (%.4g per period), amplitude first %.6g last %.6g R\n",
@@ -139,7 +136,7 @@ int cmd_compress(int argc, char **argv)
     }
     if ((rc = di_outfile_commit(&fo, &err))) { di_compress_result_free(&r); di_body_free(b); return cli_report("compress", &err); }
   }
-  di_tprintf(stdout, "model            %s (%s %d), g = %g c^2/R, T = %g, %d samples, %.2f s\n", b->model->name, lattice ? "points" : "modes",
+  di_tprintf(stdout, "model            %s (%s %d), g = %g c^2/R, T = %g, %d samples, %.2f s\n", b->model->name, b->model->size_name,
          di_body_size(b), g, o.temperature, r.samples, r.elapsed_s);
   di_tprintf(stdout, "y_eq             %.10g R (start %.10g R)\n", m->y_eq / lu, r.y_start / lu);
   if (m->ncross > 0) {

@@ -87,11 +87,11 @@ int cmd_contact(int argc, char **argv)
     struct di_body_params bp;
     memset(&bp, 0, sizeof bp);
     if (lattice) {
-      bp.model = &di_model_lattice;
+      bp.model = di_model_find("lattice");
       bp.lattice = (struct di_lattice_params){ .radius = y->par, .theta = y->th * M_PI / 180.0, .a0 = a0R / y->par,
                                                .wall = DI_WALL_ALL, .springs = DI_SPRINGS_LINEAR };
     } else {
-      bp.model = &di_model_modal;
+      bp.model = di_model_find("modal");
       bp.modal = (struct di_modal_params){ .nmax = (int)y->par, .kmax = y->par, .sigma = 1.0 / 3.0, .a0 = a0R };
     }
     struct di_error e2 = { 0 };

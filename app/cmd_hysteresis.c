@@ -66,7 +66,9 @@ int cmd_hysteresis(int argc, char **argv)
   if (strcmp(cs, "printed-c1") == 0) hz.constant = DI_HERTZ_PRINTED_C1;
   else if (strcmp(cs, "impact") == 0) hz.constant = DI_HERTZ_IMPACT;
   else if (strcmp(cs, "gz") != 0) cli_bad(&c, "--constant: '%s' is not accepted; expected gz, printed-c1 or impact", cs);
-  if (bp.model == &di_model_modal) hz.sigma = bp.modal.sigma;
+  /* a model with a Poisson's ratio parameter sets the Hertz constant's; else the default 1/3 (model A's) */
+  const struct di_param *sg = di_param_find(bp.model->params, "sigma");
+  if (sg && sg->type == DI_PARAM_DOUBLE) memcpy(&hz.sigma, (const char *)di_body_params_cdata(&bp) + sg->offset, sizeof hz.sigma);
   long every = cli_int(&c, "every", 1, 1, 100000000);
   long nqs = cli_int(&c, "qs-points", 400, 2, 10000000);
   const char *out = cli_str(&c, "out", NULL);
@@ -106,7 +108,7 @@ int cmd_hysteresis(int argc, char **argv)
   if (!qh || !qF) { rc = DI_FAIL(&err, DI_ENOMEM, "out of memory"); goto fail; }
   if ((rc = di_qs2d_curve(hy.v, hy.e < 1.0 ? hy.e : 1.0, (int)nqs, &A, qh, qF, &err))) goto fail;
 
-  di_tprintf(stdout, "model %s (%s %d), %s dt %g\n", b->model->name, b->model == &di_model_lattice ? "points" : "modes",
+  di_tprintf(stdout, "model %s (%s %d), %s dt %g\n", b->model->name, b->model->size_name,
          di_body_size(b), o.scheme->name, o.dt);
   summary(stdout, "", &hy, &hz, A);
   if (out) {
@@ -114,7 +116,7 @@ int cmd_hysteresis(int argc, char **argv)
     FILE *fp = fo.fp;
     di_table_begin(fp, "t,force,h_own,approach,ymin,vy,hertz_own", argc, argv);
     di_tprintf(fp, "# model %s, %s %d, integrator %s, dt %.17g (internal), v %.17g c, a0 %.17g (internal 1/length), contact threshold %.17g\n",
-            b->model->name, b->model == &di_model_lattice ? "points" : "modes", di_body_size(b), o.scheme->name, o.dt, v,
+            b->model->name, b->model->size_name, di_body_size(b), o.scheme->name, o.dt, v,
             b->a0, o.contact_frac);
     di_tprintf(fp, "# units: t in R/c, force in M c^2/R, h_own/approach/ymin in R, vy in c; h_own = own compression "
                 "(COM to lowest rim point, without the wall's give); approach = R - y0 shifted to 0 at the first step "

@@ -67,29 +67,24 @@ int cmd_table(int argc, char **argv)
   const char *mname = cli_str(&c, "model", "modal");
   const struct di_model *m = di_model_find(mname);
   if (!m) cli_bad(&c, "--model: '%s' is not accepted; expected modal or lattice", mname);
-  const int lattice = m == &di_model_lattice;
+  if (!m) m = di_models[0];
   di_body_params_default(&ts.body, m);
-  if (lattice) {
-    ts.body.lattice.radius = cli_num(&c, "lattice-radius", 20.0, 2.0, 1, 2000.0, "a radius in d0 from 2 to 2000");
-    ts.body.lattice.a0 = cli_num(&c, "a0", 100.0, 0.0, 0, 1e6, "a positive number (1/d0)");
-    ts.orientations = (int)cli_int(&c, "orientations", 12, 1, 72);
-    if (cli_has(&c, "nmax") || cli_has(&c, "kmax") || cli_has(&c, "modes"))
-      cli_bad(&c, "--nmax/--kmax/--modes apply to --model modal only");
-  } else {
-    ts.body.modal.a0 = cli_num(&c, "a0", 500.0, 0.0, 0, 1e6, "a positive number (1/R)");
-    if (cli_has(&c, "modes")) {
-      const char *ms = cli_str(&c, "modes", "");
-      if (strcmp(ms, "437") == 0) { ts.body.modal.nmax = 30; ts.body.modal.kmax = 30.0; }
-      else if (strcmp(ms, "1189") == 0) { ts.body.modal.nmax = 50; ts.body.modal.kmax = 50.0; }
-      else cli_bad(&c, "--modes: '%s' is not accepted; expected 437 or 1189 (or use --nmax/--kmax)", ms);
-      if (cli_has(&c, "nmax") || cli_has(&c, "kmax")) cli_bad(&c, "--modes cannot be combined with --nmax/--kmax");
-    }
-    ts.body.modal.nmax = (int)cli_int(&c, "nmax", ts.body.modal.nmax, 1, 400);
-    ts.body.modal.kmax = cli_num(&c, "kmax", ts.body.modal.kmax, 0.0, 0, 400.0, "a positive cutoff on k_l R, at most 400");
-    if (cli_has(&c, "lattice-radius") || cli_has(&c, "orientations"))
-      cli_bad(&c, "--lattice-radius/--orientations apply to --model lattice only");
-    ts.orientations = 1;
+  /* orientation-averaged models are those with an orientation parameter */
+  const int oriented = di_param_find(m->params, "theta") != NULL;
+  /* the model's own options (--lattice-radius is its "radius": --radius is the disk's in m here) */
+  static const char *const own[][2] = { { "lattice-radius", "radius" }, { "a0", "a0" }, { "modes", "modes" },
+                                        { "nmax", "nmax" }, { "kmax", "kmax" } };
+  for (size_t k = 0; k < sizeof own / sizeof *own; k++) {
+    if (!cli_has(&c, own[k][0])) continue;
+    struct di_error pe = { 0 };
+    if (!di_param_find(m->params, own[k][1])) cli_bad(&c, "--%s does not apply to --model %s", own[k][0], m->name);
+    else if (di_body_params_set(&ts.body, own[k][1], cli_str(&c, own[k][0], ""), &pe)) cli_bad(&c, "--%s%s", own[k][0], pe.msg + strlen(own[k][1]));
   }
+  if (cli_has(&c, "modes") && (cli_has(&c, "nmax") || cli_has(&c, "kmax"))) cli_bad(&c, "--modes cannot be combined with --nmax/--kmax");
+  ts.orientations = oriented ? (int)cli_int(&c, "orientations", 12, 1, 72) : 1;
+  if (!oriented && cli_has(&c, "orientations")) cli_bad(&c, "--orientations does not apply to --model %s (no orientation)", m->name);
+  const struct di_param *a0p = di_param_find(m->params, "a0");
+  const double a0 = a0p ? di_param_value(a0p, di_body_params_cdata(&ts.body)) : NAN;
   struct di_error err = { 0 };
   if (!c.rc && di_impact_opts_model_default(&ts.impact, m, cli_str(&c, "integrator", "sym4"), &err))
     cli_bad(&c, "--integrator: %s", err.msg);
@@ -103,8 +98,9 @@ int cmd_table(int argc, char **argv)
   if (!c.rc && di_parse_list("--v", cli_str(&c, "v", ""), 0.0, 1e6, &v, &nv, &err)) cli_bad(&c, "%s", err.msg);
   struct di_material_units u;
   if (!c.rc && di_material_units(&ts.mat, &u, &err)) cli_bad(&c, "--%s", err.msg);
-  if (!c.rc && lattice && fabs(ts.mat.poisson - 1.0 / 3.0) > 1e-3)
-    cli_bad(&c, "--poisson: %g is not accepted for --model lattice (its Poisson's ratio is 1/3); use --model modal", ts.mat.poisson);
+  if (!c.rc && m->poisson != 0.0 && fabs(ts.mat.poisson - m->poisson) > 1e-3)
+    cli_bad(&c, "--poisson: %g is not accepted for --model %s (its Poisson's ratio is %.6g); use a model with a sigma parameter",
+            ts.mat.poisson, m->name, m->poisson);
   for (int i = 0; !c.rc && i < nv; i++)
     if (v[i] / u.c > 10.0)
       cli_bad(&c, "--v: %g m/s is %.3g c with c = sqrt(E/rho) = %.6g m/s; expected speeds of at most 10 c", v[i], v[i] / u.c, u.c);
@@ -132,9 +128,8 @@ int cmd_table(int argc, char **argv)
             ts.mat.poisson, ts.mat.radius);
     if (ts.mat.thickness > 0) fprintf(fp, "thickness %.17g m\n", ts.mat.thickness);
     else fprintf(fp, "no thickness (forces per unit thickness)\n");
-    fprintf(fp, "# model %s (%s), integrator %s, dt %.17g, a0 %.17g, %s\n", m->name,
-            lattice ? "lattice of mass points, Poisson 1/3" : "continuum disk in its vibration modes", ts.impact.scheme->name,
-            ts.impact.dt, lattice ? ts.body.lattice.a0 : ts.body.modal.a0, lattice ? "1/d0" : "1/R");
+    fprintf(fp, "# model %s (%s), integrator %s, dt %.17g, a0 %.17g %s\n", m->name, m->doc, ts.impact.scheme->name, ts.impact.dt, a0,
+            a0p && a0p->unit ? a0p->unit : "");
     fprintf(fp, "# units: c = sqrt(E/rho) = %.17g m/s (plane stress), R/c = %.17g s, M c^2/R = %.17g %s; v in m/s, contact_time in s, "
                 "peak_force in %s, max_compression in m\n", u.c, u.time, u.force, funit, funit);
     if (fit.ok)
@@ -172,7 +167,7 @@ int cmd_table(int argc, char **argv)
     json_num(fp, "force", u.force, 1);
     fprintf(fp, "\"force_unit\": \"%s\"}, \"integrator\": \"%s\", ", funit, ts.impact.scheme->name);
     json_num(fp, "dt", ts.impact.dt, 1);
-    json_num(fp, "a0", lattice ? ts.body.lattice.a0 : ts.body.modal.a0, 1);
+    json_num(fp, "a0", a0, 1);
     fprintf(fp, "\"fit\": {\"form\": \"1 - e = A * (v / (1 m/s))^p\", \"n\": %d, ", fit.n);
     json_num(fp, "A", fit.A, 1);
     json_num(fp, "p", fit.p, 1);

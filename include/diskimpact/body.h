@@ -49,6 +49,8 @@ int di_body_params_set(struct di_body_params *bp, const char *name, const char *
 void di_body_params_resolve(struct di_body_params *bp, double temperature);
 /* "key": value, of the model's JSON keys (impact --json), in table order. */
 void di_body_params_json(FILE *fp, const struct di_body_params *bp);
+/* "radius 20 d0, theta 0 deg, ...": the model's parameters for output headers. */
+void di_body_params_text(FILE *fp, const struct di_body_params *bp);
 /* FNV-1a of the model name and every parameter, folded into h (sweep fingerprint). */
 uint64_t di_body_params_hash(const struct di_body_params *bp, uint64_t h);
 

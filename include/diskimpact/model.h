@@ -112,6 +112,9 @@ struct di_model {
   /* Optional cross-field rules that need the run (NULL = none): model B's
    * parity auto becomes all iff temperature > 0 (internal energy units). */
   void (*params_resolve)(void *params, double temperature);
+  /* Poisson's ratio of the body's material when the model fixes it (model A:
+   * 1/3); 0 when it is the model's parameter "sigma" or not defined. */
+  double poisson;
   /* JSON key of the defects() count ("plastic_flips"); NULL when defects is NULL. */
   const char *defects_key;
   /* ---- optional outputs (NULL = the model has none) ---- */

@@ -62,10 +62,15 @@ void di_params_default(const struct di_param *table, void *p);
  * parameter, the value and the accepted form, e.g.
  *   "radius: '1.9' is not accepted; expected a radius in d0 from 2 to 2000". */
 int di_param_set(const struct di_param *table, void *p, const char *name, const char *value, struct di_error *err);
+/* The value of a DOUBLE, ANGLE (radians) or INT field as a double. */
+double di_param_value(const struct di_param *par, const void *p);
 /* The value of one field as text (what the option would take; CSV-safe). */
 int di_param_format(const struct di_param *par, const void *p, char *buf, size_t n);
 /* `"json": value, ` for every entry with a json key, in table order. */
 void di_params_json(FILE *fp, const struct di_param *table, const void *p);
+/* "radius 20 d0, theta 0 deg, wall all, ...": every stored field (not the
+ * hidden ones) as text for output headers. */
+void di_params_text(FILE *fp, const struct di_param *table, const void *p);
 /* FNV-1a of every stored field (name and exact value) folded into h. */
 uint64_t di_params_hash(const struct di_param *table, const void *p, uint64_t h);
 /* Number of entries. */

@@ -113,6 +113,16 @@ void di_params_default(const struct di_param *t, void *p)
     if (d->type != DI_PARAM_PRESET && d->def) di_param_set(t, p, d->name, d->def, &err);
 }
 
+double di_param_value(const struct di_param *d, const void *p)
+{
+  const char *at = (const char *)p + d->offset;
+  double x;
+  if (d->type == DI_PARAM_INT || d->type == DI_PARAM_CHOICE) return *(const int *)(const void *)at;
+  if (d->type != DI_PARAM_DOUBLE && d->type != DI_PARAM_ANGLE) return NAN;
+  memcpy(&x, at, sizeof x);
+  return x;
+}
+
 int di_param_format(const struct di_param *d, const void *p, char *buf, size_t n)
 {
   const char *at = (const char *)p + d->offset;
@@ -161,6 +171,17 @@ void di_params_json(FILE *fp, const struct di_param *t, const void *p)
       di_param_format(d, p, buf, sizeof buf);
       di_jprintf(fp, "\"%s\": %s, ", d->json, buf);
     }
+  }
+}
+
+void di_params_text(FILE *fp, const struct di_param *t, const void *p)
+{
+  int k = 0;
+  for (const struct di_param *d = t; d && d->name; d++) {
+    if (d->type == DI_PARAM_PRESET || (d->flags & DI_PARAM_HIDDEN)) continue;
+    char buf[64];
+    di_param_format(d, p, buf, sizeof buf);
+    di_tprintf(fp, "%s%s %s%s%s", k++ ? ", " : "", d->name, buf, d->unit && *d->unit ? " " : "", d->unit ? d->unit : "");
   }
 }
 

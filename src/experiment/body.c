@@ -105,6 +105,11 @@ void di_body_params_json(FILE *fp, const struct di_body_params *bp)
   di_params_json(fp, bp->model->params, di_body_params_cdata(bp));
 }
 
+void di_body_params_text(FILE *fp, const struct di_body_params *bp)
+{
+  di_params_text(fp, bp->model->params, di_body_params_cdata(bp));
+}
+
 uint64_t di_body_params_hash(const struct di_body_params *bp, uint64_t h)
 {
   for (const char *s = bp->model->name; *s; s++) {

@@ -18,7 +18,7 @@ int di_lattice_residual_hook(const struct di_body *b, const double *q, double bo
 #define DI_LATTICE_DESCRIPTOR_PARAMS                                                                       \
   .body = "disk", .params = di_lattice_param_table, .params_size = sizeof(struct di_lattice_params),       \
   .params_offset = offsetof(struct di_body_params, lattice), .create = di_lattice_create_hook,             \
-  .estimate = di_lattice_estimate_hook, .defects_key = "plastic_flips", .points = di_lattice_points_hook,  \
+  .estimate = di_lattice_estimate_hook, .defects_key = "plastic_flips", .poisson = 1.0 / 3.0, .points = di_lattice_points_hook,  \
   .point = di_lattice_point_hook, .residual = di_lattice_residual_hook
 
 #endif
