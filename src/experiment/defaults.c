@@ -38,6 +38,44 @@ int di_impact_opts_model_default(struct di_impact_opts *o, const struct di_model
   return DI_OK;
 }
 
+void di_lattice_params_default(struct di_lattice_params *p)
+{
+  memset(p, 0, sizeof *p);
+  di_params_default(di_model_lattice.params, p);
+}
+
+void di_modal_params_default(struct di_modal_params *p)
+{
+  memset(p, 0, sizeof *p);
+  di_params_default(di_model_modal.params, p);
+}
+
+int di_sweep_spec_default(struct di_sweep_spec *s, const struct di_model *model, const char *integrator,
+                          struct di_error *err)
+{
+  memset(s, 0, sizeof *s);
+  di_body_params_default(&s->body, model);
+  s->samples = 1;
+  return di_impact_opts_model_default(&s->impact, s->body.model, integrator, err);
+}
+
+void di_material_default(struct di_material *m)
+{
+  memset(m, 0, sizeof *m);
+  m->poisson = 1.0 / 3.0;
+}
+
+int di_table_spec_default(struct di_table_spec *s, const struct di_model *model, struct di_error *err)
+{
+  memset(s, 0, sizeof *s);
+  di_material_default(&s->mat);
+  if (!model) model = di_model_find("modal");
+  if (!model) model = di_models[0];
+  di_body_params_default(&s->body, model);
+  s->orientations = di_param_find(model->params, "theta") ? 12 : 1;
+  return di_impact_opts_model_default(&s->impact, model, "sym4", err);
+}
+
 size_t di_abi_sizeof(const char *s)
 {
 #define DI_ABI(name) if (strcmp(s, #name) == 0) return sizeof(struct name);
