@@ -4,15 +4,26 @@
 #include <math.h>
 #include <omp.h>
 #include <stdio.h>
+#include <string.h>
 
 #include "cli.h"
 #include "diskimpact/impact.h"
 
-static int over_memory(double need, double max_bytes, const char *what, struct di_error *err)
+/* "--radius" or "--nmax/--kmax": the options that set the size of a body of this model. */
+static const char *size_options(const struct di_model *m)
+{
+  static char buf[128];
+  buf[0] = '\0';
+  for (const struct di_param *d = m->params; d && d->name; d++)
+    if (d->flags & DI_PARAM_SIZE) snprintf(buf + strlen(buf), sizeof buf - strlen(buf), "%s--%s", buf[0] ? "/" : "", d->name);
+  return buf[0] ? buf : "the body's size options";
+}
+
+static int over_memory(const struct di_model *m, double need, double max_bytes, const char *what, struct di_error *err)
 {
   return DI_FAIL(err, DI_EINVAL, "--max-memory: the estimated peak memory %.0f MiB (%s) exceeds the limit %.0f MiB; "
-                 "use a smaller --radius/--nmax/--kmax, fewer --threads or samples, or raise --max-memory",
-                 need / 1048576.0, what, max_bytes / 1048576.0);
+                 "use a smaller %s, fewer --threads or samples, or raise --max-memory",
+                 need / 1048576.0, what, max_bytes / 1048576.0, size_options(m));
 }
 
 int cli_threads(int threads) { return threads > 0 ? threads : omp_get_max_threads(); }
@@ -31,8 +42,8 @@ int cli_budget(const struct di_body_params *bp, int nbodies, struct di_body *con
                      DI_IMPACT_STEP_LIMIT);
     if (!(steps * est.coords <= DI_IMPACT_WORK_LIMIT))
       return DI_FAIL(err, DI_EINVAL, "the run may take %.3g steps x %.3g coordinates = %.3g coordinate-steps (limit %.0e); "
-                     "use a smaller body (--radius, --nmax/--kmax) or a larger --dt", steps, est.coords, steps * est.coords,
-                     DI_IMPACT_WORK_LIMIT);
+                     "use a smaller body (%s) or a larger --dt", steps, est.coords, steps * est.coords,
+                     DI_IMPACT_WORK_LIMIT, size_options(bp->model));
     run_bytes = 8.0 * 10.0 * est.coords + (32.0 + per_step_bytes) * steps;
   } else {         /* exact plan at the slowest speed (the longest run) */
     struct di_impact_opts oo = *o;
@@ -47,7 +58,7 @@ int cli_budget(const struct di_body_params *bp, int nbodies, struct di_body *con
     char what[160];
     snprintf(what, sizeof what, "%d bodies of %.0f MiB, %d runs of %.0f MiB, tables %.0f MiB", nbodies, est.bytes / 1048576.0, runs,
              run_bytes / 1048576.0, extra_bytes / 1048576.0);
-    return over_memory(need, max_bytes, what, err);
+    return over_memory(bp->model, need, max_bytes, what, err);
   }
   return DI_OK;
 }

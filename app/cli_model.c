@@ -49,7 +49,7 @@ static void refuse_foreign(struct cli *c, const struct di_model *m)
         if (di_param_find(di_models[j]->params, d->name))
           snprintf(owners + strlen(owners), sizeof owners - strlen(owners), "%s--model %s", *owners ? " or " : "",
                    di_models[j]->name);
-      cli_bad(c, "--%s applies to %s only (not to model %s)", d->name, owners, m->name);
+      cli_bad(c, "--%s applies to %s only (not to model %s)%s", d->name, owners, m->name, cli_origin(c, d->name));
     }
 }
 

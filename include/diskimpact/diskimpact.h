@@ -11,6 +11,7 @@
 #include "diskimpact/integrate.h"
 #include "diskimpact/lattice.h"
 #include "diskimpact/modal.h"
+#include "diskimpact/param.h"
 #include "diskimpact/body.h"
 #include "diskimpact/impact.h"
 #include "diskimpact/defaults.h"
@@ -28,5 +29,6 @@
 #include "diskimpact/table.h"
 #include "diskimpact/progress.h"
 #include "diskimpact/io.h"
+#include "diskimpact/writers.h"
 
 #endif

@@ -35,7 +35,8 @@ enum di_param_flags {
   DI_PARAM_LO_INCL = 1, /* lo itself is accepted */
   DI_PARAM_SHARED = 2,  /* set from a run option of the same name (seed): not a model option, never refused */
   DI_PARAM_CMD = 4,     /* its option is declared by the commands that take it (theta: one value, a list, ...) */
-  DI_PARAM_HIDDEN = 8   /* library only: no CLI option (still defaulted and fingerprinted) */
+  DI_PARAM_HIDDEN = 8,  /* library only: no CLI option (still defaulted and fingerprinted) */
+  DI_PARAM_SIZE = 16    /* sets the body's size (radius, nmax, kmax): named when a run is too large */
 };
 
 struct di_param {

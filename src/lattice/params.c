@@ -12,7 +12,7 @@ static const char *const spring_names[] = { "nonlinear", "linear", NULL };  /* e
 
 const struct di_param di_lattice_param_table[] = {
   { .name = "radius", .type = DI_PARAM_DOUBLE, .offset = LP(radius), .def = "20", .lo = 2.0, .hi = 2000.0,
-    .flags = DI_PARAM_LO_INCL, .unit = "d0", .metavar = "R", .form = "a radius in d0 from 2 to 2000",
+    .flags = DI_PARAM_LO_INCL | DI_PARAM_SIZE, .unit = "d0", .metavar = "R", .form = "a radius in d0 from 2 to 2000",
     .doc = "disk radius in d0 (20 -> 1459 points; >= 2)", .json = "radius_d0" },
   { .name = "theta", .type = DI_PARAM_ANGLE, .offset = LP(theta), .def = "0", .lo = -360.0, .hi = 360.0,
     .flags = DI_PARAM_LO_INCL | DI_PARAM_CMD, .unit = "deg", .metavar = "DEG",

@@ -13,9 +13,9 @@ static const char *const parity_names[] = { "cos", "all", "auto", NULL };   /* e
 const struct di_param di_modal_param_table[] = {
   { .name = "modes", .type = DI_PARAM_PRESET, .metavar = "437|1189", .form = "437 or 1189 (or set nmax and kmax)",
     .doc = "preset: 437 = (nmax 30, kmax 30), 1189 = (50, 50)", .choices = mode_presets, .preset = mode_preset_values },
-  { .name = "nmax", .type = DI_PARAM_INT, .offset = MP(nmax), .def = "30", .lo = 1, .hi = 400, .metavar = "N",
+  { .name = "nmax", .type = DI_PARAM_INT, .offset = MP(nmax), .def = "30", .lo = 1, .hi = 400, .flags = DI_PARAM_SIZE, .metavar = "N",
     .doc = "highest angular order n", .json = "nmax" },
-  { .name = "kmax", .type = DI_PARAM_DOUBLE, .offset = MP(kmax), .def = "30", .lo = 0.0, .hi = 400.0, .metavar = "K",
+  { .name = "kmax", .type = DI_PARAM_DOUBLE, .offset = MP(kmax), .def = "30", .lo = 0.0, .hi = 400.0, .flags = DI_PARAM_SIZE, .metavar = "K",
     .form = "a positive cutoff on k_l R, at most 400", .doc = "cutoff on k_l R", .json = "kmax" },
   { .name = "sigma", .type = DI_PARAM_DOUBLE, .offset = MP(sigma), .def = "0.33333333333333331", .lo = -1.0,
     .hi = 0.999999, .metavar = "S", .form = "a Poisson's ratio strictly between -1 and 1",
