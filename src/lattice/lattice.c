@@ -115,10 +115,9 @@ static void add_seg(struct di_lattice *L, const struct rows *rw, int r, int rr, 
 static long lmax(long a, long b) { return a > b ? a : b; }
 static long lmin(long a, long b) { return a < b ? a : b; }
 
-int di_lattice_create(const struct di_lattice_params *par, struct di_lattice **out,
-                      struct di_error *err)
+/* The parameters di_lattice_create accepts (messages name the parameter). */
+static int lattice_check(const struct di_lattice_params *par, struct di_error *err)
 {
-  *out = NULL;
   if (!(par->radius >= 2.0) || !isfinite(par->radius) || par->radius > 2000.0)
     return DI_FAIL(err, DI_EINVAL, "radius must be a number in [2, 2000] (units of d0), got %g", par->radius);
   if (!(par->a0 > 0.0) || !isfinite(par->a0))
@@ -127,7 +126,62 @@ int di_lattice_create(const struct di_lattice_params *par, struct di_lattice **o
     return DI_FAIL(err, DI_EINVAL, "kappa-disorder must be in [0, 1), got %g", par->kappa_disorder);
   if (par->springs != DI_SPRINGS_NONLINEAR && par->springs != DI_SPRINGS_LINEAR)
     return DI_FAIL(err, DI_EINVAL, "springs must be linear or nonlinear");
+  return DI_OK;
+}
 
+/* Rim = points with fewer than 6 neighbours; triangles up and down. */
+static void rim_and_triangles(struct di_lattice *L, const struct rows *rwp)
+{
+  const struct rows rw = *rwp;
+  const int n = L->npoints;
+  static const int nb[6][2] = { { 1, 0 }, { 0, 1 }, { -1, 1 }, { -1, 0 }, { 0, -1 }, { 1, -1 } };
+  for (int k = 0; k < n; k++) {
+    long i = L->ai[k], j = L->aj[k];
+    int c = 0;
+    for (int d = 0; d < 6; d++) c += rows_index(&rw, i + nb[d][0], j + nb[d][1]) >= 0;
+    if (c < 6) L->rim[L->nrim++] = k;
+    int p1 = rows_index(&rw, i + 1, j), p2 = rows_index(&rw, i, j + 1), p3 = rows_index(&rw, i + 1, j + 1);
+    if (p1 >= 0 && p2 >= 0) {
+      int *t = &L->tri[3 * L->ntri++];
+      t[0] = k; t[1] = p1; t[2] = p2;
+    }
+    if (p1 >= 0 && p2 >= 0 && p3 >= 0) {
+      int *t = &L->tri[3 * L->ntri++];
+      t[0] = p1; t[1] = p3; t[2] = p2;
+    }
+  }
+}
+
+/* Kernel layout: per-direction constants by a-site, and row pairs; -1 when out of memory. */
+static int kernel_layout(struct di_lattice *L, const struct rows *rwp, int nr)
+{
+  const struct rows rw = *rwp;
+  const int n = L->npoints;
+  L->kdir = calloc(3 * (size_t)n, sizeof(double));
+  L->rp = malloc(sizeof(struct di_row_pair) * (size_t)nr);
+  if (!L->kdir || !L->rp) return -1;
+  for (int sg = 0, bi = 0; sg < L->nseg; sg++)
+    for (int k = 0; k < L->seg[sg].len; k++, bi++)
+      L->kdir[(size_t)L->seg[sg].dir * n + L->seg[sg].a + k] = L->kbond ? L->kbond[bi] : 1.0;
+  for (int r = 0; r + 1 < nr; r++) {
+    if (rw.imax[r] < rw.imin[r] || rw.imax[r + 1] < rw.imin[r + 1]) continue;
+    long lo = lmax(rw.imin[r], rw.imin[r + 1]), hi = lmin(rw.imax[r], rw.imax[r + 1] + 1);
+    if (hi < lo) continue;
+    struct di_row_pair *p = &L->rp[L->nrp++];
+    p->a = rw.start[r] + (int)(lo - rw.imin[r]);
+    p->b = rw.start[r + 1] + (int)(lo - rw.imin[r + 1]);
+    p->len = (int)(hi - lo + 1);
+    if (p->len > L->maxrp) L->maxrp = p->len;
+  }
+  return 0;
+}
+
+int di_lattice_create(const struct di_lattice_params *par, struct di_lattice **out,
+                      struct di_error *err)
+{
+  *out = NULL;
+  int rc = lattice_check(par, err);
+  if (rc) return rc;
   struct di_lattice *L = calloc(1, sizeof *L);
   struct rows rw = { 0 };
   int n = 0;
@@ -165,23 +219,7 @@ int di_lattice_create(const struct di_lattice_params *par, struct di_lattice **o
       add_seg(L, &rw, r, r + 1, -1, lmax(rw.imin[r], rw.imin[r + 1] + 1), lmin(rw.imax[r], rw.imax[r + 1] + 1));
     }
   }
-  /* Rim = points with fewer than 6 neighbours; triangles up and down. */
-  static const int nb[6][2] = { { 1, 0 }, { 0, 1 }, { -1, 1 }, { -1, 0 }, { 0, -1 }, { 1, -1 } };
-  for (int k = 0; k < n; k++) {
-    long i = L->ai[k], j = L->aj[k];
-    int c = 0;
-    for (int d = 0; d < 6; d++) c += rows_index(&rw, i + nb[d][0], j + nb[d][1]) >= 0;
-    if (c < 6) L->rim[L->nrim++] = k;
-    int p1 = rows_index(&rw, i + 1, j), p2 = rows_index(&rw, i, j + 1), p3 = rows_index(&rw, i + 1, j + 1);
-    if (p1 >= 0 && p2 >= 0) {
-      int *t = &L->tri[3 * L->ntri++];
-      t[0] = k; t[1] = p1; t[2] = p2;
-    }
-    if (p1 >= 0 && p2 >= 0 && p3 >= 0) {
-      int *t = &L->tri[3 * L->ntri++];
-      t[0] = p1; t[1] = p3; t[2] = p2;
-    }
-  }
+  rim_and_triangles(L, &rw);
   if (par->kappa_disorder > 0.0) {
     L->kbond = malloc(sizeof(double) * L->nbonds);
     if (!L->kbond) goto nomem;
@@ -190,23 +228,7 @@ int di_lattice_create(const struct di_lattice_params *par, struct di_lattice **o
     for (int b = 0; b < L->nbonds; b++)
       L->kbond[b] = 1.0 + par->kappa_disorder * (2.0 * di_rng_uniform(&rng) - 1.0);
   }
-  /* Kernel layout: per-direction constants by a-site, and row pairs. */
-  L->kdir = calloc(3 * (size_t)n, sizeof(double));
-  L->rp = malloc(sizeof(struct di_row_pair) * (size_t)nr);
-  if (!L->kdir || !L->rp) goto nomem;
-  for (int sg = 0, bi = 0; sg < L->nseg; sg++)
-    for (int k = 0; k < L->seg[sg].len; k++, bi++)
-      L->kdir[(size_t)L->seg[sg].dir * n + L->seg[sg].a + k] = L->kbond ? L->kbond[bi] : 1.0;
-  for (int r = 0; r + 1 < nr; r++) {
-    if (rw.imax[r] < rw.imin[r] || rw.imax[r + 1] < rw.imin[r + 1]) continue;
-    long lo = lmax(rw.imin[r], rw.imin[r + 1]), hi = lmin(rw.imax[r], rw.imax[r + 1] + 1);
-    if (hi < lo) continue;
-    struct di_row_pair *p = &L->rp[L->nrp++];
-    p->a = rw.start[r] + (int)(lo - rw.imin[r]);
-    p->b = rw.start[r + 1] + (int)(lo - rw.imin[r + 1]);
-    p->len = (int)(hi - lo + 1);
-    if (p->len > L->maxrp) L->maxrp = p->len;
-  }
+  if (kernel_layout(L, &rw, nr)) goto nomem;
   rows_free(&rw);
 
   L->body.model = &di_model_lattice;

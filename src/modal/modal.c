@@ -101,9 +101,9 @@ static int default_nquad(int nmax, double a0)
   return nq | 1;
 }
 
-int di_modal_create(const struct di_modal_params *par, struct di_modal **out, struct di_error *err)
+/* The parameters di_modal_create accepts (messages name the parameter). */
+static int modal_check(const struct di_modal_params *par, struct di_error *err)
 {
-  *out = NULL;
   if (par->nmax < 1 || par->nmax > 400) return DI_FAIL(err, DI_EINVAL, "nmax must be a whole number from 1 to 400, got %d", par->nmax);
   if (!(par->kmax > 0.0) || par->kmax > 400.0) return DI_FAIL(err, DI_EINVAL, "kmax must be in (0, 400], got %g", par->kmax);
   if (!(par->sigma > -1.0 && par->sigma < 1.0)) return DI_FAIL(err, DI_EINVAL, "sigma must be strictly between -1 and 1, got %g", par->sigma);
@@ -111,72 +111,37 @@ int di_modal_create(const struct di_modal_params *par, struct di_modal **out, st
   if (par->nquad < 0 || par->nquad == 1 || par->nquad > 200001)
     return DI_FAIL(err, DI_EINVAL, "nquad must be 0 (automatic) or from 3 to 200001, got %d", par->nquad);
 
-  struct di_modal *m = calloc(1, sizeof *m);
-  if (!m) return DI_FAIL(err, DI_ENOMEM, "out of memory for the modal body");
-  if (par->parity != DI_MODAL_COS && par->parity != DI_MODAL_ALL) {
-    di_modal_free(m);
+  if (par->parity != DI_MODAL_COS && par->parity != DI_MODAL_ALL)
     return DI_FAIL(err, DI_EINVAL, "parity must be cos or all, got %d", par->parity);
+  return DI_OK;
+}
+
+/* Append the sin partner of every cos mode with n >= 1 (same shape, rotated by pi/2n). */
+static int add_sin_partners(struct di_modal *m, struct di_error *err)
+{
+  int nc = 0, add = 0;
+  for (int j = 0; j < m->tab->count; j++) {
+    nc += m->tab->mode[j].parity == DI_MODE_COS;
+    add += m->tab->mode[j].parity == DI_MODE_COS && m->tab->mode[j].n >= 1;
   }
-  const int all = par->parity == DI_MODAL_ALL;
-  int rc = di_modes_build(par->nmax, par->kmax, par->sigma, all, 0.0, &m->tab, err);
-  if (rc) { di_modal_free(m); return rc; }
-  if (all) {   /* append the sin partner of every cos mode with n >= 1 (same shape, rotated by pi/2n) */
-    int nc = 0, add = 0;
-    for (int j = 0; j < m->tab->count; j++) {
-      nc += m->tab->mode[j].parity == DI_MODE_COS;
-      add += m->tab->mode[j].parity == DI_MODE_COS && m->tab->mode[j].n >= 1;
+  struct di_mode *nm = realloc(m->tab->mode, sizeof *nm * (size_t)(m->tab->count + add));
+  if (!nm) return DI_FAIL(err, DI_ENOMEM, "out of memory for the mode table");
+  m->tab->mode = nm;
+  int k = m->tab->count;
+  for (int j = 0; j < nc; j++)
+    if (nm[j].parity == DI_MODE_COS && nm[j].n >= 1) {
+      nm[k] = nm[j];
+      nm[k].parity = DI_MODE_SIN;
+      k++;
     }
-    struct di_mode *nm = realloc(m->tab->mode, sizeof *nm * (size_t)(m->tab->count + add));
-    if (!nm) { di_modal_free(m); return DI_FAIL(err, DI_ENOMEM, "out of memory for the mode table"); }
-    m->tab->mode = nm;
-    int k = m->tab->count;
-    for (int j = 0; j < nc; j++)
-      if (nm[j].parity == DI_MODE_COS && nm[j].n >= 1) {
-        nm[k] = nm[j];
-        nm[k].parity = DI_MODE_SIN;
-        k++;
-      }
-    m->tab->count = k;
-  }
-  if (m->tab->count == 0) {
-    di_modal_free(m);
-    return DI_FAIL(err, DI_EINVAL, "kmax %g holds no vibration mode (the lowest has k_l R = 1.35 at sigma = 1/3); use a larger kmax", par->kmax);
-  }
-  m->par = *par;
-  m->N = m->tab->count;
-  m->Nc = 0;
-  while (m->Nc < m->N && m->tab->mode[m->Nc].parity == DI_MODE_COS) m->Nc++;
-  m->M = par->nmax + 2;
-  m->nq = par->nquad ? (par->nquad | 1) : default_nquad(par->nmax, par->a0);
-  /* Too coarse a rim grid is refused, not run: the spacing must resolve the
-   * contact Gaussian (width 1/sqrt(a0 R)) and a quarter wavelength of the
-   * highest rim harmonic nmax + 2 -- 4x sparser than the default, where e
-   * is still within ~1e-6 (51 nodes at nmax 30: 2.8e-6 off, refused). */
-  {
-    double hmax = fmin(1.0 / sqrt(par->a0), M_PI / (2.0 * (par->nmax + 2)));
-    int nmin = ((int)ceil(M_PI / hmax) + 1) | 1;
-    if (m->nq < nmin) {
-      di_modal_free(m);
-      return DI_FAIL(err, DI_EINVAL, "nquad %d is too coarse for --nmax %d and --a0 %g: at least %d rim nodes are needed (0 = automatic, %d)",
-                     par->nquad, par->nmax, par->a0, nmin, default_nquad(par->nmax, par->a0));
-    }
-  }
-  m->ic = (m->nq - 1) / 2;
-  m->h = M_PI / (m->nq - 1);
+  m->tab->count = k;
+  return DI_OK;
+}
+
+/* Per-mode rim coefficients and the quadrature tables (nodes, weights, harmonics). */
+static void fill_tables(struct di_modal *m)
+{
   const int N = m->N, M = m->M, nq = m->nq;
-  m->omega = malloc(sizeof(double) * N);
-  m->mp = malloc(sizeof(int) * N);
-  m->mm = malloc(sizeof(int) * N);
-  m->cp = malloc(sizeof(double) * N);
-  m->cm = malloc(sizeof(double) * N);
-  m->cphi = malloc(sizeof(double) * nq);
-  m->w = malloc(sizeof(double) * nq);
-  m->T = malloc(sizeof(double) * (size_t)nq * M);
-  if (m->Nc < N) m->Ts = malloc(sizeof(double) * (size_t)nq * M);
-  if (!m->omega || !m->mp || !m->mm || !m->cp || !m->cm || !m->cphi || !m->w || !m->T || (m->Nc < N && !m->Ts)) {
-    di_modal_free(m);
-    return DI_FAIL(err, DI_ENOMEM, "out of memory for the modal tables");
-  }
   for (int j = 0; j < N; j++) {
     const struct di_mode *md = &m->tab->mode[j];
     m->omega[j] = md->omega;
@@ -199,6 +164,59 @@ int di_modal_create(const struct di_modal_params *par, struct di_modal **out, st
     if (m->Ts)
       for (int k = 0; k < M; k++) m->Ts[(size_t)i * M + k] = sin(k * phi);
   }
+}
+
+int di_modal_create(const struct di_modal_params *par, struct di_modal **out, struct di_error *err)
+{
+  *out = NULL;
+  int rc = modal_check(par, err);
+  if (rc) return rc;
+  struct di_modal *m = calloc(1, sizeof *m);
+  if (!m) return DI_FAIL(err, DI_ENOMEM, "out of memory for the modal body");
+  const int all = par->parity == DI_MODAL_ALL;
+  rc = di_modes_build(par->nmax, par->kmax, par->sigma, all, 0.0, &m->tab, err);
+  if (rc) { di_modal_free(m); return rc; }
+  if (all && (rc = add_sin_partners(m, err))) { di_modal_free(m); return rc; }
+  if (m->tab->count == 0) {
+    di_modal_free(m);
+    return DI_FAIL(err, DI_EINVAL, "kmax %g holds no vibration mode (the lowest has k_l R = 1.35 at sigma = 1/3); use a larger kmax", par->kmax);
+  }
+  m->par = *par;
+  m->N = m->tab->count;
+  m->Nc = 0;
+  while (m->Nc < m->N && m->tab->mode[m->Nc].parity == DI_MODE_COS) m->Nc++;
+  m->M = par->nmax + 2;
+  m->nq = par->nquad ? (par->nquad | 1) : default_nquad(par->nmax, par->a0);
+  /* Too coarse a rim grid is refused, not run: the spacing must resolve the
+   * contact Gaussian (width 1/sqrt(a0 R)) and a quarter wavelength of the
+   * highest rim harmonic nmax + 2 -- 4x sparser than the default, where e
+   * is still within ~1e-6 (51 nodes at nmax 30: 2.8e-6 off, refused). */
+  {
+    double hmax = fmin(1.0 / sqrt(par->a0), M_PI / (2.0 * (par->nmax + 2)));
+    int nmin = ((int)ceil(M_PI / hmax) + 1) | 1;
+    if (m->nq < nmin) {
+      di_modal_free(m);
+      return DI_FAIL(err, DI_EINVAL, "nquad %d is too coarse for nmax %d and a0 %g: at least %d rim nodes are needed (0 = automatic, %d)",
+                     par->nquad, par->nmax, par->a0, nmin, default_nquad(par->nmax, par->a0));
+    }
+  }
+  m->ic = (m->nq - 1) / 2;
+  m->h = M_PI / (m->nq - 1);
+  const int N = m->N, M = m->M, nq = m->nq;
+  m->omega = malloc(sizeof(double) * N);
+  m->mp = malloc(sizeof(int) * N);
+  m->mm = malloc(sizeof(int) * N);
+  m->cp = malloc(sizeof(double) * N);
+  m->cm = malloc(sizeof(double) * N);
+  m->cphi = malloc(sizeof(double) * nq);
+  m->w = malloc(sizeof(double) * nq);
+  m->T = malloc(sizeof(double) * (size_t)nq * M);
+  if (m->Nc < N) m->Ts = malloc(sizeof(double) * (size_t)nq * M);
+  if (!m->omega || !m->mp || !m->mm || !m->cp || !m->cm || !m->cphi || !m->w || !m->T || (m->Nc < N && !m->Ts)) {
+    di_modal_free(m);
+    return DI_FAIL(err, DI_ENOMEM, "out of memory for the modal tables");
+  }
+  fill_tables(m);
   m->body.model = &di_model_modal;
   m->body.n = (size_t)N + 1;
   m->body.mass = 1.0;
