@@ -14,22 +14,12 @@
 void di_body_params_default(struct di_body_params *bp, const struct di_model *model)
 {
   memset(bp, 0, sizeof *bp);
-  bp->model = model ? model : &di_model_lattice;
-  struct di_lattice_params *L = &bp->lattice;
-  L->radius = 20.0;
-  L->theta = 0.0;
-  L->a0 = 100.0;
-  L->wall = DI_WALL_ALL;
-  L->kappa_disorder = 0.0;
-  L->disorder_seed = 1;
-  struct di_modal_params *M = &bp->modal;
-  M->nmax = 30;
-  M->kmax = 30.0;
-  M->sigma = 1.0 / 3.0;
-  M->a0 = 500.0;
-  M->nquad = 0;
-  M->blas = 0;
-  M->parity = DI_MODAL_COS;
+  /* every registered model's defaults (callers may fill .lattice and .modal by
+   * hand after choosing either), the chosen one last: models sharing `any` */
+  for (int i = 0; di_models[i]; i++)
+    di_params_default(di_models[i]->params, (char *)bp + di_models[i]->params_offset);
+  bp->model = model ? model : di_models[0];
+  di_params_default(bp->model->params, di_body_params_data(bp));
 }
 
 int di_impact_opts_model_default(struct di_impact_opts *o, const struct di_model *model,
@@ -48,6 +38,44 @@ int di_impact_opts_model_default(struct di_impact_opts *o, const struct di_model
   return DI_OK;
 }
 
+void di_lattice_params_default(struct di_lattice_params *p)
+{
+  memset(p, 0, sizeof *p);
+  di_params_default(di_model_lattice.params, p);
+}
+
+void di_modal_params_default(struct di_modal_params *p)
+{
+  memset(p, 0, sizeof *p);
+  di_params_default(di_model_modal.params, p);
+}
+
+int di_sweep_spec_default(struct di_sweep_spec *s, const struct di_model *model, const char *integrator,
+                          struct di_error *err)
+{
+  memset(s, 0, sizeof *s);
+  di_body_params_default(&s->body, model);
+  s->samples = 1;
+  return di_impact_opts_model_default(&s->impact, s->body.model, integrator, err);
+}
+
+void di_material_default(struct di_material *m)
+{
+  memset(m, 0, sizeof *m);
+  m->poisson = 1.0 / 3.0;
+}
+
+int di_table_spec_default(struct di_table_spec *s, const struct di_model *model, struct di_error *err)
+{
+  memset(s, 0, sizeof *s);
+  di_material_default(&s->mat);
+  if (!model) model = di_model_find("modal");
+  if (!model) model = di_models[0];
+  di_body_params_default(&s->body, model);
+  s->orientations = di_param_find(model->params, "theta") ? 12 : 1;
+  return di_impact_opts_model_default(&s->impact, model, "sym4", err);
+}
+
 size_t di_abi_sizeof(const char *s)
 {
 #define DI_ABI(name) if (strcmp(s, #name) == 0) return sizeof(struct name);
@@ -56,6 +84,7 @@ size_t di_abi_sizeof(const char *s)
   DI_ABI(di_lattice_params)
   DI_ABI(di_modal_params)
   DI_ABI(di_body_params)
+  DI_ABI(di_param)
   DI_ABI(di_impact_opts)
   DI_ABI(di_impact_result)
   DI_ABI(di_sweep_spec)
