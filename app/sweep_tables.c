@@ -86,7 +86,7 @@ static void json_begin(FILE *j, const struct sweep_tables *t, double elapsed, in
   const struct di_impact_opts *o = &s->impact;
   fprintf(j, "{\"command\": \"sweep\", \"version\": \"%s\", \"git\": \"%s\", \"model\": \"%s\", \"%s\": %d, ", di_version(),
           di_git_hash(), b->model->name, b->model->size_key, di_body_size(b));
-  di_body_params_json(j, &s->body);
+  di_sweep_params_json(j, &s->body);
   fprintf(j, "\"integrator\": \"%s\", ", o->scheme->name);
   json_num(j, "dt", o->dt, ", ");
   json_num(j, "temperature", o->temperature, ", ");

@@ -12,10 +12,11 @@
 /* Header text: ", radius R d0, a0 X /d0, wall all, kappa-disorder S" (lattice)
  * or ", nmax N, kmax K, sigma S, a0 X /R" (modal); numbers %.17g. */
 void di_body_params_header(FILE *fp, const struct di_body_params *p);
-/* JSON members, each followed by ", ": "radius_d0", "a0", "wall", "kappa_disorder"
- * (lattice) or "nmax", "kmax", "sigma", "a0" (modal); non-finite numbers null. */
-void di_body_params_json(FILE *fp, const struct di_body_params *p);
-/* 1 when the model's bodies have an orientation that changes the impact
+/* JSON members of sweep/critical --json (docs/tables.md), each followed by ", ":
+ * "radius_d0", "a0", "wall", "kappa_disorder" (lattice) or "nmax", "kmax", "sigma", "a0"
+ * (modal); any other model: its parameter table (di_body_params_json, body.h). */
+void di_sweep_params_json(FILE *fp, const struct di_body_params *p);
+/* 1 when the model's parameter table has an orientation "theta"; i.e. its bodies have an orientation that changes the impact
  * (model A: the lattice direction theta; sweeps then loop over orientations),
  * 0 for an isotropic model (model B). */
 int di_body_params_oriented(const struct di_body_params *p);

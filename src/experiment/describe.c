@@ -1,5 +1,6 @@
 /* Model parameters as header text and JSON members (diskimpact/describe.h). */
 #include "diskimpact/describe.h"
+#include "diskimpact/param.h"
 #include "diskimpact/table.h"
 
 static void json_num(FILE *fp, const char *key, double x)
@@ -17,9 +18,13 @@ void di_body_params_header(FILE *fp, const struct di_body_params *p)
                wall_name(p->lattice.wall), p->lattice.kappa_disorder);
   else if (p->model == &di_model_modal)
     di_tprintf(fp, ", nmax %d, kmax %.17g, sigma %.17g, a0 %.17g /R", p->modal.nmax, p->modal.kmax, p->modal.sigma, p->modal.a0);
+  else {
+    fputs(", ", fp);
+    di_body_params_text(fp, p);   /* any other model: its parameter table */
+  }
 }
 
-void di_body_params_json(FILE *fp, const struct di_body_params *p)
+void di_sweep_params_json(FILE *fp, const struct di_body_params *p)
 {
   if (p->model == &di_model_lattice) {
     json_num(fp, "radius_d0", p->lattice.radius);
@@ -31,7 +36,12 @@ void di_body_params_json(FILE *fp, const struct di_body_params *p)
     json_num(fp, "kmax", p->modal.kmax);
     json_num(fp, "sigma", p->modal.sigma);
     json_num(fp, "a0", p->modal.a0);
+  } else {
+    di_body_params_json(fp, p);   /* any other model: its parameter table's JSON keys */
   }
 }
 
-int di_body_params_oriented(const struct di_body_params *p) { return p->model == &di_model_lattice; }
+int di_body_params_oriented(const struct di_body_params *p)
+{
+  return p->model->params && di_param_find(p->model->params, "theta") != NULL;
+}
