@@ -1,6 +1,7 @@
 /* Threads inside one large model-A impact: time per sym4 step (3 forces, 4
- * kicks, 3 drifts) of a disk pressed on the wall, on 1 and on 2 threads,
- * interleaved (1, 2, 1, 2, ...) so both see the same machine load; medians.
+ * kicks, 3 drifts) of a disk pressed on the wall, and per force evaluation
+ * alone, on 1 and on 2 threads, interleaved (1, 2, 1, 2, ...) so both see the
+ * same machine load; medians.  The 1-minute load average is printed first.
  * usage: bench_threads [reps] [steps]   (prints a table) */
 #include <omp.h>
 #include <stdio.h>
@@ -22,7 +23,11 @@ int main(int argc, char **argv)
 {
   int reps = argc > 1 ? atoi(argv[1]) : 7, steps = argc > 2 ? atoi(argv[2]) : 200;
   const double radii[] = { 20, 60, 80 };
-  printf("radius_d0,points,us_per_step_1thread,us_per_step_2threads,speedup_median,speedup_of_medians\n");
+  double la = -1.0;
+  getloadavg(&la, 1);
+  printf("# load average (1 min) at start: %.2f\n", la);
+  printf("radius_d0,points,us_per_step_1thread,us_per_step_2threads,speedup_median,speedup_of_medians,"
+         "us_per_force_1thread,us_per_force_2threads,force_speedup_of_medians\n");
   for (int ir = 0; ir < 3; ir++) {
     struct di_lattice_params par = { .radius = radii[ir], .theta = 0.0436, .a0 = 100.0, .wall = DI_WALL_ALL };
     struct di_lattice *L;
@@ -41,6 +46,7 @@ int main(int argc, char **argv)
       q0[b->n + N + k] = -0.1;
     }
     double *t1 = malloc(sizeof(double) * reps), *t2 = malloc(sizeof(double) * reps), *sp = malloc(sizeof(double) * reps);
+    double *f1 = malloc(sizeof(double) * reps), *f2 = malloc(sizeof(double) * reps);
     for (int r = 0; r < reps; r++)
       for (int nt = 1; nt <= 2; nt++) {
         memcpy(s.q, q0, sizeof(double) * b->n);
@@ -51,13 +57,19 @@ int main(int argc, char **argv)
         for (int i = 0; i < steps; i++) di_step(&st, b, &s, 5e-3);
         double t = (di_clock_seconds() - t0) / steps;
         if (nt == 1) t1[r] = t; else { t2[r] = t; sp[r] = t1[r] / t; }
+        t0 = di_clock_seconds();
+        for (int i = 0; i < 3 * steps; i++) b->model->force(b, s.q, s.f, s.work);
+        t = (di_clock_seconds() - t0) / (3 * steps);
+        if (nt == 1) f1[r] = t; else f2[r] = t;
       }
     qsort(t1, reps, sizeof(double), cmp);
     qsort(t2, reps, sizeof(double), cmp);
     qsort(sp, reps, sizeof(double), cmp);
-    printf("%g,%d,%.2f,%.2f,%.3f,%.3f\n", radii[ir], N, 1e6 * t1[reps / 2], 1e6 * t2[reps / 2], sp[reps / 2],
-           t1[reps / 2] / t2[reps / 2]);
-    free(t1); free(t2); free(sp); free(q0);
+    qsort(f1, reps, sizeof(double), cmp);
+    qsort(f2, reps, sizeof(double), cmp);
+    printf("%g,%d,%.2f,%.2f,%.3f,%.3f,%.2f,%.2f,%.3f\n", radii[ir], N, 1e6 * t1[reps / 2], 1e6 * t2[reps / 2], sp[reps / 2],
+           t1[reps / 2] / t2[reps / 2], 1e6 * f1[reps / 2], 1e6 * f2[reps / 2], f1[reps / 2] / f2[reps / 2]);
+    free(t1); free(t2); free(sp); free(f1); free(f2); free(q0);
     di_stepper_free(&st);
     di_state_free(&s);
     di_lattice_free(L);

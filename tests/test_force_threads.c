@@ -63,12 +63,27 @@ static void check(double disorder, int wall)
   memcpy(s2.q, s1.q, sizeof(double) * b->n);
   omp_set_num_threads(1);
   b->model->force(b, s1.q, s1.f, s1.work);
+  char what[200];
+  for (int nt = 2; nt <= 3; nt++) {   /* 3: slab bounds not at the middle row, two seams */
+    memset(s2.f, 0xAB, sizeof(double) * b->n);
+    omp_set_num_threads(nt);
+    b->model->force(b, s2.q, s2.f, s2.work);
+    snprintf(what, sizeof what, "R = 60 (%d points), disorder %g, wall %s: force bitwise equal on 1 and %d threads", N,
+             disorder, wall == DI_WALL_ALL ? "all" : "rim", nt);
+    test_true(memcmp(s1.f, s2.f, sizeof(double) * b->n) == 0, what);
+  }
+  /* at rest most bond forces are exact zeros of either sign: the signs must match too */
+  for (int k = 0; k < N; k++) {
+    s2.q[k] = L->x0[k];
+    s2.q[N + k] = L->y0[k] + p.radius + 0.05;
+  }
+  omp_set_num_threads(1);
+  b->model->force(b, s2.q, s1.f, s1.work);
   omp_set_num_threads(2);
   b->model->force(b, s2.q, s2.f, s2.work);
-  char what[200];
-  snprintf(what, sizeof what, "R = 60 (%d points), disorder %g, wall %s: force bitwise equal on 1 and 2 threads", N, disorder,
-           wall == DI_WALL_ALL ? "all" : "rim");
-  test_true(memcmp(s1.f, s2.f, sizeof(double) * b->n) == 0, what);
+  test_true(memcmp(s1.f, s2.f, sizeof(double) * b->n) == 0, "  ... and at rest (signed zeros), 1 against 2 threads");
+  memcpy(s2.q, s1.q, sizeof(double) * b->n);
+  b->model->force(b, s2.q, s2.f, s2.work);
   double *fr = malloc(sizeof(double) * b->n), dmax = 0.0, fmax = 0.0;
   reference_force(L, s1.q, fr);
   for (size_t i = 0; i < b->n; i++) {

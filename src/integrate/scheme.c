@@ -83,6 +83,20 @@ void di_stepper_free(struct di_stepper *st)
   st->w = NULL;
 }
 
+/* p += h f over the threads of a large body: thread t of nt takes the same
+ * share t/nt .. (t+1)/nt of each half of the coordinates (model A: the x and y
+ * of about the points of its force slab, force.c, so they stay in its cache).
+ * Element-wise: bitwise the same on any thread count. */
+static void kick_par(size_t n, double h, double *restrict p, const double *restrict f)
+{
+#pragma omp parallel
+  {
+    const size_t nt = (size_t)omp_get_num_threads(), id = (size_t)omp_get_thread_num(), half = n / 2;
+    for (size_t i = half * id / nt; i < half * (id + 1) / nt; i++) p[i] += h * f[i];
+    for (size_t i = half + (n - half) * id / nt; i < half + (n - half) * (id + 1) / nt; i++) p[i] += h * f[i];
+  }
+}
+
 static void step_split(const struct di_scheme *sc, const struct di_body *b,
                        struct di_state *s, double dt)
 {
@@ -97,8 +111,7 @@ static void step_split(const struct di_scheme *sc, const struct di_body *b,
       /* large bodies: the kick over the threads too (element-wise, bitwise the same);
        * a plain loop otherwise (an inactive OpenMP region still costs its call) */
       if (n >= DI_PAR_COORDS && omp_get_max_threads() > 1 && !omp_in_parallel() && di_inner_threads_ok()) {
-#pragma omp parallel for simd schedule(static)
-        for (size_t i = 0; i < n; i++) p[i] += h * f[i];
+        kick_par(n, h, p, f);
       } else {
         for (size_t i = 0; i < n; i++) p[i] += h * f[i];
       }

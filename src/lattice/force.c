@@ -40,6 +40,8 @@ enum { OBS_E, OBS_F, OBS_YCOM, OBS_YMIN, DI_OBS };
 /* Disks with at least this many points spread one force evaluation over the
  * OpenMP threads (R >= 55 d0); smaller ones are faster on one. */
 #define DI_PAR_POINTS 10000
+/* At most this many threads (slabs) inside one force evaluation. */
+#define DI_MAX_INNER 8
 static size_t par_work(const struct di_lattice *L);
 static size_t par_offset(const struct di_lattice *L) { return obs_offset(L) + DI_OBS + 8; }
 static size_t lat_work_size(const struct di_body *b)
@@ -61,8 +63,8 @@ static size_t lat_work_size(const struct di_body *b)
  * independent of the thread count; they differ from each other in the last
  * bits only (tests compare at 1e-7 and looser).
  *
- * bonds_rp with fxa == NULL only stores the bond forces (the threaded pass,
- * which adds them in a second phase in the same order). */
+ * bonds_rp_gen with fxa == NULL only stores the bond forces (a slab's pair
+ * below its first row, whose a-end belongs to the slab below). */
 #if (defined(__x86_64__) || defined(__i386__)) && defined(__GNUC__) && !defined(DI_NO_INTRINSICS)
 #define DI_HAVE_AVX512_KERNEL 1
 #include <immintrin.h>
@@ -89,57 +91,35 @@ static inline DI_T512 __m512d bond_coef(__m512d dx, __m512d dy, __m512d k, __mma
 
 static inline __mmask8 tail_mask(int left) { return left >= 8 ? (__mmask8)0xFF : (__mmask8)((1u << left) - 1u); }
 
-/* t[s] = bond force of (s, s+1), s < n */
-static DI_T512 void bonds_a1_512(int n, const double *xs, const double *ys, const double *k1, double *t1x, double *t1y)
+/* Lanes lo <= u < hi of a block (bounds clamped to 0 .. 8). */
+static inline __mmask8 lane_range(int lo, int hi)
 {
-  for (int s = 0; s < n; s += 8) {
-    __mmask8 m = tail_mask(n - s);
-    __m512d x0 = _mm512_maskz_loadu_pd(m, xs + s), x1 = _mm512_maskz_loadu_pd(m, xs + s + 1);
-    __m512d y0 = _mm512_maskz_loadu_pd(m, ys + s), y1 = _mm512_maskz_loadu_pd(m, ys + s + 1);
-    __m512d dx = _mm512_sub_pd(x1, x0), dy = _mm512_sub_pd(y1, y0);
-    __m512d c = bond_coef(dx, dy, _mm512_maskz_loadu_pd(m, k1 + s), m);
-    _mm512_mask_storeu_pd(t1x + s, m, _mm512_mul_pd(c, dx));
-    _mm512_mask_storeu_pd(t1y + s, m, _mm512_mul_pd(c, dy));
-  }
+  lo = lo < 0 ? 0 : lo > 8 ? 8 : lo;
+  hi = hi < 0 ? 0 : hi > 8 ? 8 : hi;
+  return hi <= lo ? (__mmask8)0 : (__mmask8)(((1u << hi) - 1u) & ~((1u << lo) - 1u));
 }
 
-/* a2 bond (a+k, b+k) and a2 - a1 bond (a+k, b+k-1) of every site k < len */
-static DI_T512 void bonds_rp_512(int len, const double *xa, const double *ya, const double *xb, const double *yb,
-                                 const double *k2, const double *k3, double *t2x, double *t2y, double *t3x, double *t3y,
-                                 double *fxa, double *fya)
-{
-  for (int k = 0; k < len; k += 8) {
-    __mmask8 m = tail_mask(len - k);
-    __m512d xak = _mm512_maskz_loadu_pd(m, xa + k), yak = _mm512_maskz_loadu_pd(m, ya + k);
-    __m512d dx2 = _mm512_sub_pd(_mm512_maskz_loadu_pd(m, xb + k), xak);
-    __m512d dy2 = _mm512_sub_pd(_mm512_maskz_loadu_pd(m, yb + k), yak);
-    __m512d dx3 = _mm512_sub_pd(_mm512_maskz_loadu_pd(m, xb + k - 1), xak);
-    __m512d dy3 = _mm512_sub_pd(_mm512_maskz_loadu_pd(m, yb + k - 1), yak);
-    __m512d c2 = bond_coef(dx2, dy2, _mm512_maskz_loadu_pd(m, k2 + k), m);
-    __m512d c3 = bond_coef(dx3, dy3, _mm512_maskz_loadu_pd(m, k3 + k), m);
-    __m512d fx2 = _mm512_mul_pd(c2, dx2), fy2 = _mm512_mul_pd(c2, dy2);
-    __m512d fx3 = _mm512_mul_pd(c3, dx3), fy3 = _mm512_mul_pd(c3, dy3);
-    _mm512_mask_storeu_pd(t2x + k, m, fx2);
-    _mm512_mask_storeu_pd(t2y + k, m, fy2);
-    _mm512_mask_storeu_pd(t3x + k, m, fx3);
-    _mm512_mask_storeu_pd(t3y + k, m, fy3);
-    if (fxa) {
-      _mm512_mask_storeu_pd(fxa + k, m, _mm512_add_pd(_mm512_maskz_loadu_pd(m, fxa + k), _mm512_add_pd(fx2, fx3)));
-      _mm512_mask_storeu_pd(fya + k, m, _mm512_add_pd(_mm512_maskz_loadu_pd(m, fya + k), _mm512_add_pd(fy2, fy3)));
-    }
-  }
-}
-
-/* bonds_a1_512 with the update folded in (the serial pass, all n points at once):
- * f[s] = t[s] - t[s-1] from this block's bonds and lane 7 of the previous
- * block's (t[-1] = 0), the same difference spring_forces takes from scratch. */
-static DI_T512 void bonds_a1_fused_512(int n, const double *xs, const double *ys, const double *k1, double *fx, double *fy)
+/* The a1 bonds with the update folded in: f[s] = t[s] - t[s-1] for
+ * s0 <= s < s1, t[s] = bond force of (s, s+1), from this block's bonds and
+ * lane 7 of the previous block's (valignq shifts them by one lane).  t[s0-1]
+ * comes from the block just before the range (t[-1] = 0 at s0 = 0; a slab of
+ * the threaded pass starts at s0 >= 8): every lane computes its bond from its
+ * two points only, so the bits do not depend on where the blocks start. */
+static DI_T512 void bonds_a1_fused_512(int s0, int s1, const double *x, const double *y, const double *k1, double *fx, double *fy)
 {
   __m512d px = _mm512_setzero_pd(), py = _mm512_setzero_pd();
-  for (int s = 0; s < n; s += 8) {
-    __mmask8 m = tail_mask(n - s);
-    __m512d x0 = _mm512_maskz_loadu_pd(m, xs + s), x1 = _mm512_maskz_loadu_pd(m, xs + s + 1);
-    __m512d y0 = _mm512_maskz_loadu_pd(m, ys + s), y1 = _mm512_maskz_loadu_pd(m, ys + s + 1);
+  if (s0 >= 8) {
+    const int s = s0 - 8;
+    __m512d dx = _mm512_sub_pd(_mm512_loadu_pd(x + s + 1), _mm512_loadu_pd(x + s));
+    __m512d dy = _mm512_sub_pd(_mm512_loadu_pd(y + s + 1), _mm512_loadu_pd(y + s));
+    __m512d c = bond_coef(dx, dy, _mm512_loadu_pd(k1 + s), (__mmask8)0xFF);
+    px = _mm512_mul_pd(c, dx);
+    py = _mm512_mul_pd(c, dy);
+  }
+  for (int s = s0; s < s1; s += 8) {
+    __mmask8 m = tail_mask(s1 - s);
+    __m512d x0 = _mm512_maskz_loadu_pd(m, x + s), x1 = _mm512_maskz_loadu_pd(m, x + s + 1);
+    __m512d y0 = _mm512_maskz_loadu_pd(m, y + s), y1 = _mm512_maskz_loadu_pd(m, y + s + 1);
     __m512d dx = _mm512_sub_pd(x1, x0), dy = _mm512_sub_pd(y1, y0);
     __m512d c = bond_coef(dx, dy, _mm512_maskz_loadu_pd(m, k1 + s), m);
     __m512d tx = _mm512_mul_pd(c, dx), ty = _mm512_mul_pd(c, dy);
@@ -152,16 +132,20 @@ static DI_T512 void bonds_a1_fused_512(int n, const double *xs, const double *ys
   }
 }
 
-/* bonds_rp_512 with the b-end update folded in (the serial pass): partner
- * b + j, j = k-1 .. k+6, receives lane j-k+1 of [previous block's a2 bond lane 7,
- * this block's a2 bonds 0..6] plus this block's a2 - a1 bonds, so the bond
- * forces never go through scratch.  Every point gets the terms of
- * spring_forces' two loops in the same order, except that the a-row's last
- * site may get its a-end sum after the (exactly zero) term of the b-end's
- * j = -1, which moves no bit. */
+/* a2 bond (a+k, b+k) and a2 - a1 bond (a+k, b+k-1) of every site k < len,
+ * both ends updated in the same pass: the a-end fxa[k] += (a2 + a2-a1 bond of
+ * site k) (skipped when fxa == NULL), and partner b + j, j = k-1 .. k+6, less
+ * lane j-k+1 of [previous block's a2 bond lane 7, this block's a2 bonds 0..6]
+ * plus this block's a2 - a1 bonds (skipped when fxb == NULL; only
+ * jlo <= j < jhi), so the bond forces never go through scratch.  Every point
+ * gets the terms of the portable loops in the same order, except that the
+ * a-row's last site may get its a-end sum after the (exactly zero) term of
+ * the b-end's j = -1, which moves no bit. */
 static DI_T512 void bonds_rp_fused_512(int len, const double *xa, const double *ya, const double *xb, const double *yb,
-                                       const double *k2, const double *k3, double *fxa, double *fya, double *fxb, double *fyb)
+                                       const double *k2, const double *k3, double *fxa, double *fya, double *fxb, double *fyb,
+                                       int jlo, int jhi)
 {
+  const int clip = jlo > -1 || jhi < len;
   __m512d p2x = _mm512_setzero_pd(), p2y = _mm512_setzero_pd();
   for (int k = 0; k < len; k += 8) {
     __mmask8 m = tail_mask(len - k), mb = tail_mask(len - k + 1);
@@ -174,17 +158,23 @@ static DI_T512 void bonds_rp_fused_512(int len, const double *xa, const double *
     __m512d c3 = bond_coef(dx3, dy3, _mm512_maskz_loadu_pd(m, k3 + k), m);
     __m512d fx2 = _mm512_mul_pd(c2, dx2), fy2 = _mm512_mul_pd(c2, dy2);
     __m512d fx3 = _mm512_mul_pd(c3, dx3), fy3 = _mm512_mul_pd(c3, dy3);
-    _mm512_mask_storeu_pd(fxa + k, m, _mm512_add_pd(_mm512_maskz_loadu_pd(m, fxa + k), _mm512_add_pd(fx2, fx3)));
-    _mm512_mask_storeu_pd(fya + k, m, _mm512_add_pd(_mm512_maskz_loadu_pd(m, fya + k), _mm512_add_pd(fy2, fy3)));
-    __m512d sx = _mm512_castsi512_pd(_mm512_alignr_epi64(_mm512_castpd_si512(fx2), _mm512_castpd_si512(p2x), 7));
-    __m512d sy = _mm512_castsi512_pd(_mm512_alignr_epi64(_mm512_castpd_si512(fy2), _mm512_castpd_si512(p2y), 7));
-    double *bx = fxb + k - 1, *by = fyb + k - 1;
-    _mm512_mask_storeu_pd(bx, mb, _mm512_sub_pd(_mm512_maskz_loadu_pd(mb, bx), _mm512_add_pd(sx, fx3)));
-    _mm512_mask_storeu_pd(by, mb, _mm512_sub_pd(_mm512_maskz_loadu_pd(mb, by), _mm512_add_pd(sy, fy3)));
+    if (fxa) {
+      _mm512_mask_storeu_pd(fxa + k, m, _mm512_add_pd(_mm512_maskz_loadu_pd(m, fxa + k), _mm512_add_pd(fx2, fx3)));
+      _mm512_mask_storeu_pd(fya + k, m, _mm512_add_pd(_mm512_maskz_loadu_pd(m, fya + k), _mm512_add_pd(fy2, fy3)));
+    }
+    if (fxb) {
+      if (clip) mb &= lane_range(jlo - (k - 1), jhi - (k - 1));
+      __m512d sx = _mm512_castsi512_pd(_mm512_alignr_epi64(_mm512_castpd_si512(fx2), _mm512_castpd_si512(p2x), 7));
+      __m512d sy = _mm512_castsi512_pd(_mm512_alignr_epi64(_mm512_castpd_si512(fy2), _mm512_castpd_si512(p2y), 7));
+      double *bx = fxb + k - 1, *by = fyb + k - 1;
+      _mm512_mask_storeu_pd(bx, mb, _mm512_sub_pd(_mm512_maskz_loadu_pd(mb, bx), _mm512_add_pd(sx, fx3)));
+      _mm512_mask_storeu_pd(by, mb, _mm512_sub_pd(_mm512_maskz_loadu_pd(mb, by), _mm512_add_pd(sy, fy3)));
+    }
     p2x = fx2;
     p2y = fy2;
   }
-  if (len > 0 && len % 8 == 0) {   /* j = len - 1: its a2 bond is lane 7 of the last block, t3[len] = 0 */
+  if (fxb && len > 0 && len % 8 == 0 && len - 1 >= jlo && len - 1 < jhi) {
+    /* j = len - 1: its a2 bond is lane 7 of the last block, t3[len] = 0 */
     double t[8], u[8];
     _mm512_storeu_pd(t, p2x);
     _mm512_storeu_pd(u, p2y);
@@ -239,9 +229,9 @@ typedef void (*a1_fn)(int, const double *, const double *, const double *, doubl
 typedef void (*rp_fn)(int, const double *, const double *, const double *, const double *, const double *,
                       const double *, double *, double *, double *, double *, double *, double *);
 typedef void (*rpf_fn)(int, const double *, const double *, const double *, const double *, const double *,
-                       const double *, double *, double *, double *, double *);
-typedef void (*a1f_fn)(int, const double *, const double *, const double *, double *, double *);
-/* a1f, rpf: the serial pass's fused loops; NULL = a1 / rp, then the update loops */
+                       const double *, double *, double *, double *, double *, int, int);
+typedef void (*a1f_fn)(int, int, const double *, const double *, const double *, double *, double *);
+/* a1f, rpf: the fused loops (AVX-512); NULL = a1 / rp into scratch, then the update loops */
 struct kernel { a1_fn a1; rp_fn rp; rpf_fn rpf; a1f_fn a1f; };
 
 /* DI_KERNEL=generic forces the portable loops (tests of that path on AVX-512 machines). */
@@ -253,73 +243,92 @@ static struct kernel kernel_pick(void)
     generic = e && strcmp(e, "generic") == 0;
   }
 #ifdef DI_HAVE_AVX512_KERNEL
-  if (!generic && __builtin_cpu_supports("avx512f")) return (struct kernel){ bonds_a1_512, bonds_rp_512, bonds_rp_fused_512, bonds_a1_fused_512 };
+  if (!generic && __builtin_cpu_supports("avx512f")) return (struct kernel){ NULL, NULL, bonds_rp_fused_512, bonds_a1_fused_512 };
 #endif
   return (struct kernel){ bonds_a1_gen, bonds_rp_gen, NULL, NULL };
 }
 
-/* Spring forces into f (overwritten).
+/* Spring forces on the points s0 <= s < s1 (the whole disk: 0, N) into f
+ * (overwritten there); work = 2 DI_CHUNK + 4 maxrp + 13 doubles of scratch.
  * Layout (lattice.h): points row by row, so every a1 bond is (s, s+1) and all
- * of them form one loop over the whole disk (masked by kdir = 0 at row ends);
- * the a2 and a2 - a1 bonds of a pair of rows share one loop over the lower
- * row.  Bond forces go to scratch, and each b-end is then updated in a
- * separate pass, so every loop vectorises with no gathers or conflicts.
- * Masked lanes read valid memory (arrays are padded, model.h) and are
+ * of them form one loop (masked by kdir = 0 at row ends); the a2 and a2 - a1
+ * bonds of a pair of rows share one loop over the lower row.  Every point
+ * receives its terms in one fixed order: its a1 sum, then pair by pair
+ * upwards (the b-end of the pair below its row, the a-end of the pair above).
+ * A slab (the threaded pass) starts and ends at row starts; the pair straddling
+ * a slab boundary is computed by both slabs, each applying only its own end
+ * (one row pair of bond forces twice per boundary), so every point gets the
+ * same terms in the same order on any thread count, no point is written by two
+ * threads, and no barrier is needed.  The b-end's spill lanes outside its row
+ * (j = -1, j = len - 1 where the partner site does not exist) carry exactly
+ * +0 (no bond: t2[-1] = 0 + a masked bond), so clipping them to the slab moves
+ * no bit.  Masked lanes read valid memory (arrays are padded, model.h) and are
  * removed by a select, never by multiplying (their r may be 0). */
-static void spring_forces(const struct di_lattice *L, struct kernel K, const double *restrict q,
-                          double *restrict f, double *restrict work)
+static void spring_slab(const struct di_lattice *L, struct kernel K, const double *restrict q, double *restrict f,
+                        double *restrict work, int s0, int s1)
 {
   const int N = L->npoints;
   const double *restrict x = q, *restrict y = q + N;
   double *restrict fx = f, *restrict fy = f + N;
-  /* a1 bonds in chunks of DI_CHUNK points, so the scratch stays in L1 for
-   * large disks; t[-1] carries the last bond of the previous chunk. */
-  double *restrict t1x = work + 1, *restrict t1y = work + DI_CHUNK + 3;
-  t1x[-1] = t1y[-1] = 0.0;
-  if (K.a1f) K.a1f(N, x, y, L->kdir, fx, fy);
-  else for (int s0 = 0; s0 < N; s0 += DI_CHUNK) {
-    const int n = N - s0 < DI_CHUNK ? N - s0 : DI_CHUNK;
-    const double *restrict xs = x + s0, *restrict ys = y + s0, *restrict k1 = L->kdir + s0;
-    K.a1(n, xs, ys, k1, t1x, t1y);
-    double *restrict fxs = fx + s0, *restrict fys = fy + s0;
-    for (int s = 0; s < n; s++) {
-      fxs[s] = t1x[s] - t1x[s - 1];
-      fys[s] = t1y[s] - t1y[s - 1];
+  if (K.a1f) K.a1f(s0, s1, x, y, L->kdir, fx, fy);
+  else {
+    /* a1 bonds in chunks of DI_CHUNK points, so the scratch stays in L1 for
+     * large disks; t[-1] carries the last bond of the previous chunk. */
+    double *restrict t1x = work + 1, *restrict t1y = work + DI_CHUNK + 3;
+    t1x[-1] = t1y[-1] = 0.0;
+    if (s0 > 0) K.a1(1, x + s0 - 1, y + s0 - 1, L->kdir + s0 - 1, t1x - 1, t1y - 1);
+    for (int c0 = s0; c0 < s1; c0 += DI_CHUNK) {
+      const int n = s1 - c0 < DI_CHUNK ? s1 - c0 : DI_CHUNK;
+      K.a1(n, x + c0, y + c0, L->kdir + c0, t1x, t1y);
+      double *restrict fxs = fx + c0, *restrict fys = fy + c0;
+      for (int s = 0; s < n; s++) {
+        fxs[s] = t1x[s] - t1x[s - 1];
+        fys[s] = t1y[s] - t1y[s - 1];
+      }
+      t1x[-1] = t1x[n - 1];
+      t1y[-1] = t1y[n - 1];
     }
-    t1x[-1] = t1x[n - 1];
-    t1y[-1] = t1y[n - 1];
   }
   const int m = L->maxrp + 2;
   double *restrict t2x = work + 2 * DI_CHUNK + 5, *restrict t2y = t2x + m, *restrict t3x = t2y + m, *restrict t3y = t3x + m;
   t2x[-1] = t2y[-1] = 0.0;
   for (int ip = 0; ip < L->nrp; ip++) {
     const int a = L->rp[ip].a, b = L->rp[ip].b, len = L->rp[ip].len;
+    if (a >= s1) break;   /* pairs ascend */
+    const int doa = a >= s0, dob = b >= s0 && b < s1;
+    if (!doa && !dob) continue;
+    /* b-end sites b + j, j = -1 .. len - 1, inside the slab */
+    const int jlo = s0 - b > -1 ? s0 - b : -1, jhi = s1 - b < len ? s1 - b : len;
     const double *restrict xa = x + a, *restrict ya = y + a, *restrict xb = x + b, *restrict yb = y + b;
     const double *restrict k2 = L->kdir + N + a, *restrict k3 = L->kdir + 2 * N + a;
-    double *restrict fxa = fx + a, *restrict fya = fy + a;
     if (K.rpf) {
-      K.rpf(len, xa, ya, xb, yb, k2, k3, fxa, fya, fx + b, fy + b);
+      K.rpf(len, xa, ya, xb, yb, k2, k3, doa ? fx + a : NULL, fy + a, dob ? fx + b : NULL, fy + b, jlo, jhi);
       continue;
     }
-    K.rp(len, xa, ya, xb, yb, k2, k3, t2x, t2y, t3x, t3y, fxa, fya);
+    K.rp(len, xa, ya, xb, yb, k2, k3, t2x, t2y, t3x, t3y, doa ? fx + a : NULL, fy + a);
+    if (!dob) continue;
     t3x[len] = t3y[len] = 0.0;
     /* partner b + j receives the a2 bond of site j and the a2 - a1 bond of site j + 1 */
     double *restrict fxb = fx + b, *restrict fyb = fy + b;
-    for (int j = -1; j < len; j++) {
+    for (int j = jlo; j < jhi; j++) {
       fxb[j] -= t2x[j] + t3x[j + 1];
       fyb[j] -= t2y[j] + t3y[j + 1];
     }
   }
 }
 
-/* Threads inside one force evaluation: opt-in.  Measured on the 2-core VM
- * (bench/README.md): with the cores oversubscribed every barrier waits for a
- * descheduled thread (0.36-0.65x at load 15), and even on idle cores the
- * two-phase threaded pass (bond forces into scratch, then per-range sums) is
- * slower than the fused serial kernel (0.58-0.70x at R = 60-80, load 0.7).
- * DI_INNER_THREADS=1 uses the threads always, =auto only while the 1-minute
- * load average is below cores - 0.5 (checked at most once a second); unset or
- * 0: never.  Results are bitwise the same either way. */
+static void spring_forces(const struct di_lattice *L, struct kernel K, const double *restrict q,
+                          double *restrict f, double *restrict work)
+{
+  spring_slab(L, K, q, f, work, 0, L->npoints);
+}
+
+/* Threads inside one force evaluation (and the kicks and drifts of the step):
+ * DI_INNER_THREADS=1 uses them always, =auto only while the 1-minute load
+ * average is below cores - 0.5 (checked at most once a second; the end of a
+ * parallel region waits for descheduled threads on oversubscribed cores),
+ * unset or 0: never (the default, bench/README.md).  Results are bitwise the
+ * same either way. */
 int di_inner_threads_ok(void)
 {
   static double t_last = -10.0;
@@ -338,67 +347,30 @@ int di_inner_threads_ok(void)
   return ok;
 }
 
-/* The same forces with threads (large disks), bitwise equal to spring_forces:
- * phase 1 computes every bond force into scratch (a1 bonds by point, the
- * row-pair bonds of pair ip at pair_off(ip) + k, k = -1 .. len), phase 2
- * accumulates them into f over disjoint point ranges, every point receiving
- * its terms in spring_forces' order (a1, then pair by pair: a-end, b-end). */
-static int pair_off(const struct di_lattice *L, int ip) { return L->rp[ip].a + 2 * ip + 1; }
+/* Slab t of nt: the row start nearest below point N t / nt (0 and N at the ends). */
+static int slab_bound(const struct di_lattice *L, int t, int nt)
+{
+  if (t <= 0) return 0;
+  if (t >= nt) return L->npoints;
+  int p = (int)((long)L->npoints * t / nt);
+  const int j = L->aj[p];
+  while (p > 0 && L->aj[p - 1] == j) p--;
+  return p;
+}
 
-static size_t par_work(const struct di_lattice *L) { return 2 * ((size_t)L->npoints + 1) + 4 * ((size_t)L->npoints + 2 * (size_t)L->nrp + 2); }
+/* The threaded pass: one slab of rows per thread, each the fused single pass of
+ * spring_slab over its rows (bitwise equal to spring_forces, see there). */
+static size_t par_work(const struct di_lattice *L) { return DI_MAX_INNER * obs_offset(L); }
 
 static void spring_forces_par(const struct di_lattice *L, struct kernel K, const double *restrict q,
                               double *restrict f, double *restrict pw, int nt)
 {
-  const int N = L->npoints, P = N + 2 * L->nrp + 2;
-  const double *x = q, *y = q + N;
-  double *fx = f, *fy = f + N;
-  double *t1x = pw + 1, *t1y = pw + N + 2;
-  double *t2x = pw + 2 * (N + 1), *t2y = t2x + P, *t3x = t2y + P, *t3y = t3x + P;
-  t1x[-1] = t1y[-1] = 0.0;
 #pragma omp parallel num_threads(nt)
   {
     const int nth = omp_get_num_threads(), id = omp_get_thread_num();
-    /* phase 1: a1 bonds in DI_CHUNK blocks, row-pair bonds by pair */
-    const int nch = (N + DI_CHUNK - 1) / DI_CHUNK;
-#pragma omp for schedule(static) nowait
-    for (int c = 0; c < nch; c++) {
-      const int s0 = c * DI_CHUNK, n = N - s0 < DI_CHUNK ? N - s0 : DI_CHUNK;
-      K.a1(n, x + s0, y + s0, L->kdir + s0, t1x + s0, t1y + s0);
-    }
-#pragma omp for schedule(static)
-    for (int ip = 0; ip < L->nrp; ip++) {
-      const int a = L->rp[ip].a, b = L->rp[ip].b, len = L->rp[ip].len, o = pair_off(L, ip);
-      t2x[o - 1] = t2y[o - 1] = 0.0;
-      K.rp(len, x + a, y + a, x + b, y + b, L->kdir + N + a, L->kdir + 2 * N + a, t2x + o, t2y + o, t3x + o, t3y + o,
-           NULL, NULL);
-      t3x[o + len] = t3y[o + len] = 0.0;
-    }
-    /* phase 2 (after the barrier of the loop above): points [lo, hi) */
-    const int lo = (int)((long)N * id / nth), hi = (int)((long)N * (id + 1) / nth);
-    for (int s = lo; s < hi; s++) {
-      fx[s] = t1x[s] - t1x[s - 1];
-      fy[s] = t1y[s] - t1y[s - 1];
-    }
-    for (int ip = 0; ip < L->nrp; ip++) {
-      const int a = L->rp[ip].a, b = L->rp[ip].b, len = L->rp[ip].len, o = pair_off(L, ip);
-      if ((a >= hi && b - 1 >= hi) || (a + len <= lo && b + len <= lo)) continue;
-      /* a-end: sites a + k */
-      int k0 = lo - a > 0 ? lo - a : 0, k1 = hi - a < len ? hi - a : len;
-      for (int k = k0; k < k1; k++) {
-        fx[a + k] += t2x[o + k] + t3x[o + k];
-        fy[a + k] += t2y[o + k] + t3y[o + k];
-      }
-      /* b-end: points b + j, j = -1 .. len - 1 */
-      int j0 = lo - b > -1 ? lo - b : -1, j1 = hi - b < len ? hi - b : len;
-      for (int j = j0; j < j1; j++) {
-        fx[b + j] -= t2x[o + j] + t3x[o + j + 1];
-        fy[b + j] -= t2y[o + j] + t3y[o + j + 1];
-      }
-    }
+    spring_slab(L, K, q, f, pw + (size_t)id * obs_offset(L), slab_bound(L, id, nth), slab_bound(L, id + 1, nth));
   }
 }
-
 /* Sum in 8 fixed lanes: vectorises without -ffast-math and is deterministic. */
 static double lane_sum(const double *restrict a, int n)
 {
@@ -495,8 +467,9 @@ static void lat_force(const struct di_body *b, const double *q, double *f, doubl
   const struct di_lattice *L = LAT(b);
   /* the spring kernel: the dispatch point for other spring laws */
   const struct kernel K = kernel_pick();
-  const int nt = L->npoints >= DI_PAR_POINTS && !omp_in_parallel() && omp_get_max_threads() > 1 && di_inner_threads_ok()
-                   ? omp_get_max_threads() : 1;
+  int nt = L->npoints >= DI_PAR_POINTS && !omp_in_parallel() && omp_get_max_threads() > 1 && di_inner_threads_ok()
+               ? omp_get_max_threads() : 1;
+  if (nt > DI_MAX_INNER) nt = DI_MAX_INNER;
   if (L->par.springs == DI_SPRINGS_LINEAR)   /* linearised springs (force_linear.c) */
     di_lattice_linear_forces(L, q, f);
   else if (nt > 1)
@@ -512,8 +485,13 @@ static void lat_flow0(const struct di_body *b, double h, double *restrict q, dou
 {
   const size_t n = b->n;
   if (n >= DI_PAR_COORDS && omp_get_max_threads() > 1 && !omp_in_parallel() && di_inner_threads_ok()) {
-#pragma omp parallel for simd schedule(static)
-    for (size_t i = 0; i < n; i++) q[i] += h * p[i];   /* m = 1 */
+    /* thread t: the x and the y of about the points of its force slab (t/nt .. (t+1)/nt) */
+#pragma omp parallel
+    {
+      const size_t nt = (size_t)omp_get_num_threads(), id = (size_t)omp_get_thread_num(), N = n / 2;
+      for (size_t i = N * id / nt; i < N * (id + 1) / nt; i++) q[i] += h * p[i];   /* m = 1 */
+      for (size_t i = N + N * id / nt; i < N + N * (id + 1) / nt; i++) q[i] += h * p[i];
+    }
   } else {
     for (size_t i = 0; i < n; i++) q[i] += h * p[i];
   }
