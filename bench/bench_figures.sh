@@ -6,6 +6,8 @@
 # medians of REPS.  The figure's wall time scales with these costs (its
 # sweeps keep both cores busy), so after/before is the figure's speed-up.
 #   BASE=/path/old/diskimpact REPS=3 bash bench/bench_figures.sh [BUILD]
+# SAME_ARGS=1: the base runs the new arguments too (a base that already has
+# the figure's current integrator).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$root/build}
@@ -33,6 +35,7 @@ echo "# load: $(uptime)"
 printf '%-9s %10s %10s %8s  %s\n' case before_s after_s speedup what
 for c in "${cases[@]}"; do
   IFS='|' read -r name what ab an <<<"$c"
+  [ "${SAME_ARGS:-0}" = 1 ] && ab=$an
   tb="" tn=""
   for ((i = 1; i <= reps; i++)); do
     # shellcheck disable=SC2086

@@ -17,7 +17,8 @@
 #define DI_PAR_COORDS 20000
 /* 1 when threads inside one step are wanted: DI_INNER_THREADS=1 always, =auto
  * while the 1-minute load average is below cores - 0.5, unset or 0 never (the
- * default: measured slower than one thread on the 2-core VM, force.c). */
+ * default: a sym4 step measured 0.8-1.26x on 2 threads of the 2-core VM at
+ * R = 60-80, bench/README.md). */
 int di_inner_threads_ok(void);
 
 struct di_scheme {

@@ -83,6 +83,19 @@ void di_stepper_free(struct di_stepper *st)
   st->w = NULL;
 }
 
+/* y += h x, element-wise.  The generic x86-64 build compiles it for SSE2;
+ * the AVX2 and AVX-512 clones (picked at run time) do the same multiply and add
+ * per element, never contracted into an FMA (fp-contract=off), so every clone
+ * gives the same bits.  perf, R = 20 model A, sym4: kicks 11% of a step in the
+ * SSE2 build against 4% compiled for AVX-512 (bench/README.md). */
+#if defined(__GNUC__) && !defined(__clang__) && (defined(__x86_64__) || defined(__i386__)) && !defined(DI_NO_INTRINSICS)
+__attribute__((target_clones("avx512f", "avx2", "default"), optimize("fp-contract=off")))
+#endif
+static void axpy(size_t n, double h, double *restrict y, const double *restrict x)
+{
+  for (size_t i = 0; i < n; i++) y[i] += h * x[i];
+}
+
 /* p += h f over the threads of a large body: thread t of nt takes the same
  * share t/nt .. (t+1)/nt of each half of the coordinates (model A: the x and y
  * of about the points of its force slab, force.c, so they stay in its cache).
@@ -92,8 +105,10 @@ static void kick_par(size_t n, double h, double *restrict p, const double *restr
 #pragma omp parallel
   {
     const size_t nt = (size_t)omp_get_num_threads(), id = (size_t)omp_get_thread_num(), half = n / 2;
-    for (size_t i = half * id / nt; i < half * (id + 1) / nt; i++) p[i] += h * f[i];
-    for (size_t i = half + (n - half) * id / nt; i < half + (n - half) * (id + 1) / nt; i++) p[i] += h * f[i];
+    const size_t a = half * id / nt, b = half * (id + 1) / nt;
+    const size_t c = half + (n - half) * id / nt, d = half + (n - half) * (id + 1) / nt;
+    axpy(b - a, h, p + a, f + a);
+    axpy(d - c, h, p + c, f + c);
   }
 }
 
@@ -113,7 +128,7 @@ static void step_split(const struct di_scheme *sc, const struct di_body *b,
       if (n >= DI_PAR_COORDS && omp_get_max_threads() > 1 && !omp_in_parallel() && di_inner_threads_ok()) {
         kick_par(n, h, p, f);
       } else {
-        for (size_t i = 0; i < n; i++) p[i] += h * f[i];
+        axpy(n, h, p, f);
       }
     }
     if (k < sc->stages && sc->a[k] != 0.0) {
@@ -124,7 +139,11 @@ static void step_split(const struct di_scheme *sc, const struct di_body *b,
   s->t += dt;
 }
 
-/* Classical RK4 on (q, p): y' = X(y), 4 vector-field evaluations. */
+/* Classical RK4 on (q, p): y' = X(y), 4 vector-field evaluations.  Its
+ * element-wise loops get the clones of axpy (same bits in every clone). */
+#if defined(__GNUC__) && !defined(__clang__) && (defined(__x86_64__) || defined(__i386__)) && !defined(DI_NO_INTRINSICS)
+__attribute__((target_clones("avx512f", "avx2", "default"), optimize("fp-contract=off")))
+#endif
 static void step_rk4(double *w, const struct di_body *b, struct di_state *s, double dt)
 {
   const size_t n = b->n, m = n + DI_PAD;  /* arrays padded (model.h) */

@@ -462,6 +462,34 @@ static double wall_add(const struct di_lattice *L, const double *q, double *f, d
   return E;
 }
 
+/* The force pass's wall term (wall_add, unchanged) compiled for AVX-512 as
+ * well and picked at run time with the spring kernel: in the generic x86-64
+ * build GCC lowers wall_add's 8-lane block scan to SSE2 with stack spills, 34%
+ * (R = 20) to 40% (R = 20-80) of a model-A step by perf, against 8% when it is
+ * compiled for AVX-512 (bench/README.md).  fp-contract=off (DI_T512) and no
+ * -ffast-math: the same operations in the same order, so the same bits.  GCC
+ * only: clang would contract wall_add's FMA(a, b, c) = a * b + c (one
+ * expression) under the fma target. */
+#if defined(DI_HAVE_AVX512_KERNEL) && !defined(__clang__)
+#define DI_WALL512 1
+static DI_T512 __attribute__((flatten)) double wall_add_512(const struct di_lattice *L, const double *q, double *f, double *obs)
+{
+  return wall_add(L, q, f, NULL, obs);
+}
+#endif
+
+static void wall_pass(const struct di_lattice *L, struct kernel K, const double *q, double *f, double *obs)
+{
+#ifdef DI_WALL512
+  if (K.rpf == bonds_rp_fused_512) {
+    wall_add_512(L, q, f, obs);
+    return;
+  }
+#endif
+  (void)K;
+  wall_add(L, q, f, NULL, obs);
+}
+
 static void lat_force(const struct di_body *b, const double *q, double *f, double *work)
 {
   const struct di_lattice *L = LAT(b);
@@ -476,9 +504,19 @@ static void lat_force(const struct di_body *b, const double *q, double *f, doubl
     spring_forces_par(L, K, q, f, work + par_offset(L), nt);
   else
     spring_forces(L, K, q, f, work);
-  wall_add(L, q, f, NULL, work + obs_offset(L));
+  wall_pass(L, K, q, f, work + obs_offset(L));
   if (b->g != 0.0)   /* field: V += m g sum_k y_k (m = 1) */
     for (int k = 0; k < L->npoints; k++) f[L->npoints + k] -= b->g;
+}
+
+/* q += h p (m = 1), element-wise: clones as scheme.c's kick (AVX-512, AVX2,
+ * generic; no FMA contraction, so the same bits in every clone). */
+#if defined(__GNUC__) && !defined(__clang__) && (defined(__x86_64__) || defined(__i386__)) && !defined(DI_NO_INTRINSICS)
+__attribute__((target_clones("avx512f", "avx2", "default"), optimize("fp-contract=off")))
+#endif
+static void drift(size_t n, double h, double *restrict q, const double *restrict p)
+{
+  for (size_t i = 0; i < n; i++) q[i] += h * p[i];
 }
 
 static void lat_flow0(const struct di_body *b, double h, double *restrict q, double *restrict p)
@@ -489,11 +527,12 @@ static void lat_flow0(const struct di_body *b, double h, double *restrict q, dou
 #pragma omp parallel
     {
       const size_t nt = (size_t)omp_get_num_threads(), id = (size_t)omp_get_thread_num(), N = n / 2;
-      for (size_t i = N * id / nt; i < N * (id + 1) / nt; i++) q[i] += h * p[i];   /* m = 1 */
-      for (size_t i = N + N * id / nt; i < N + N * (id + 1) / nt; i++) q[i] += h * p[i];
+      const size_t lo = N * id / nt, hi = N * (id + 1) / nt;
+      drift(hi - lo, h, q + lo, p + lo);
+      drift(hi - lo, h, q + N + lo, p + N + lo);
     }
   } else {
-    for (size_t i = 0; i < n; i++) q[i] += h * p[i];
+    drift(n, h, q, p);
   }
 }
 
