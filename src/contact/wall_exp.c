@@ -37,6 +37,14 @@ typedef long long v8l __attribute__((vector_size(64)));
  * skipped with one vectorised minimum; the few blocks near the wall are done
  * point by point.  With want_ysum, lane u of acc sums y[k] for k = u mod 8 in
  * the order of force.c's lane_sum (one horizontal test per 64 points). */
+/* Compiled for AVX-512 and AVX2 as well, picked at run time: in the generic x86-64
+ * build GCC lowers the 8-lane block scan to SSE2 with stack spills (34-40% of a
+ * model-A step by perf, bench/README.md).  fp-contract=off and FMA(a, b, c) fixed
+ * by the preprocessor: the same operations in the same order in every clone, so
+ * the same bits (golden outputs). */
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && !defined(DI_NO_INTRINSICS)
+__attribute__((target_clones("avx512f", "avx2", "default"), optimize("fp-contract=off")))
+#endif
 static void points_all(double a0, double v0, double ycut, const double *y, int N, double *fy,
                        struct di_contact_sum *a)
 {
