@@ -1,0 +1,76 @@
+/* diskimpact/collide.h — two model A (lattice) disks colliding in their
+ * centre-of-mass frame through the cell-list pair law of pairs.h (issue 14;
+ * docs/collide.md).
+ *
+ * Geometry: body 0 below, body 1 above, shifted along +x by b (R0 + R1); the
+ * approach is along y (body 0 moves +y at v M1/(M0+M1), body 1 moves -y at
+ * v M0/(M0+M1), plus an optional common velocity u). The reference normal is
+ * the line of centres of two rigid disks of radii R0, R1 at first touch,
+ * n = (b, sqrt(1 - b^2)), with tangent t = (-n_y, n_x).
+ *
+ * Protocol:
+ *  - start: both bodies rigid at rest internally; their vertical separation is
+ *    the one (bisection on rigid shifts) where the pair energy equals
+ *    gap_eps * K_in, K_in = mu v^2 / 2 the kinetic energy of the relative
+ *    motion (mu = M0 M1/(M0+M1)); the whole scene sits high enough above the
+ *    bodies' own wall y = 0 that its exponential law is cut (a0 y > 60);
+ *  - step: a splitting scheme of integrate.h applied to both states at once:
+ *    flow0 (drift) of both, kicks of both by springs + pair forces;
+ *  - end: after contact, the relative COM velocity separating along n and the
+ *    pair energy <= end_eps * K_in.
+ * Units: model A's (d0 = m = kappa = 1): lengths in d0, speeds in c, times in
+ * d0/c, energies in m c^2, forces in m c^2/d0 (README units table). */
+#ifndef DISKIMPACT_COLLIDE_H
+#define DISKIMPACT_COLLIDE_H
+
+#include "diskimpact/error.h"
+#include "diskimpact/integrate.h"
+#include "diskimpact/model.h"
+#include "diskimpact/pairs.h"
+
+struct di_collide_opts {
+  const struct di_scheme *scheme; /* splitting scheme (verlet, sym4, ...); RK4 is refused */
+  double dt;            /* time step, d0/c (> 0) */
+  double v;             /* relative impact speed |v1 - v0|, c (> 0) */
+  double b;             /* impact parameter in units of R0 + R1, [0, 1) */
+  double a0;            /* pair law decay rate, 1/d0 (> 0); default 25 */
+  double v0;            /* pair law prefactor V0, m c^2 (> 0); default a0 / 2 (the wall's V0) */
+  double r0;            /* pair law reference distance, d0 (>= 0); default 1 */
+  double cut;           /* pair law cutoff a0 (rc - r0); default 30 */
+  double ux, uy;        /* common velocity of both bodies (Galilean boost), c; default 0 */
+  double gap_eps;       /* start criterion, default 1e-12 */
+  double end_eps;       /* end criterion, default 1e-12 */
+  double contact_frac;  /* contact-time threshold (contact_time.h), default 0.01 */
+  double tmax;          /* give up (DI_ENUMERIC) after this time, d0/c; 0 = automatic */
+  /* Optional per-step observer of both states (tests: mirror symmetry). */
+  void (*observe)(void *ctx, const struct di_state *s0, const struct di_state *s1);
+  void *observe_ctx;
+};
+
+struct di_collide_result {
+  double e;             /* normal COR: -(g_out . n) / (g_in . n), g = v1_com - v0_com */
+  double e_t;           /* tangential COR of the contact points: (gc_out . t) / (gc_in . t), gc = g - (R0 w0 + R1 w1) t;
+                           +1 = smooth (tangential motion kept); NaN for b = 0 */
+  double g_in[2], g_out[2]; /* relative COM velocity before / after, c */
+  double omega_out[2];  /* spin L/I of each body after, c/d0 (counter-clockwise +) */
+  double contact_time;  /* d0/c, from the normal pair force history (di_ctime) */
+  double peak_force;    /* peak of the normal pair force on body 1, m c^2/d0 */
+  double energy_left[2];/* internal energy of each body after (total - COM - rigid spin), m c^2 */
+  double k_in;          /* kinetic energy of the relative motion before, mu v^2/2, m c^2 */
+  int n_points[2];      /* points of each body */
+  double gap;           /* start vertical centre distance minus R0 + R1, d0 */
+  double energy_error;  /* max |E - E0| / E0 over the run (E includes the pair energy) */
+  double dP, dL;        /* max |change| of total momentum (|dPx| + |dPy|) and angular momentum about the origin */
+  double t_end;         /* time of the end criterion, d0/c */
+  size_t steps;
+};
+
+/* Defaults for everything but scheme, dt and v (b = 0, u = 0, a0 = 25, v0 = a0/2, r0 = 1, cut = 30). */
+void di_collide_opts_default(struct di_collide_opts *o);
+/* Run one collision of b0 and b1 (both model A). DI_EINVAL naming the parameter
+ * (--v, --b, --dt, --integrator, --model, --pair-a0, ...) on bad input;
+ * DI_ENUMERIC on NaN or no separation before tmax; DI_ENOMEM. */
+int di_collide_run(const struct di_body *b0, const struct di_body *b1, const struct di_collide_opts *o,
+                   struct di_collide_result *res, struct di_error *err);
+
+#endif

@@ -1,0 +1,320 @@
+/* Two model A disks colliding in their centre-of-mass frame (protocol in
+ * diskimpact/collide.h, docs/collide.md). */
+#include "diskimpact/collide.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "diskimpact/contact_time.h"
+#include "diskimpact/lattice.h"
+
+void di_collide_opts_default(struct di_collide_opts *o)
+{
+  memset(o, 0, sizeof *o);
+  o->a0 = 25.0;
+  o->v0 = 0.0;   /* 0 = a0 / 2 */
+  o->r0 = 1.0;
+  o->cut = 30.0;
+  o->gap_eps = 1e-12;
+  o->end_eps = 1e-12;
+  o->contact_frac = 0.01;
+}
+
+/* One run: both bodies' states and the shared pair law. */
+struct crun {
+  const struct di_lattice *L[2];
+  struct di_state s[2];
+  struct di_pair_law law;
+  struct di_pair_cells *cells;
+  struct di_pair_sum sum;   /* of the last force pass */
+  double n[2], t[2];        /* reference normal and tangent */
+  double xoff, ym;          /* body 1's x offset; the height midway between the centres */
+};
+
+static int check_opts(const struct di_body *b0, const struct di_body *b1, const struct di_collide_opts *o,
+                      struct di_error *err)
+{
+  if (!o->scheme || !o->scheme->symplectic)
+    return DI_FAIL(err, DI_EINVAL, "--integrator: need a splitting scheme (verlet|sym4|rkn4|bm4), got %s",
+                   o->scheme ? o->scheme->name : "none");
+  if (!(o->dt > 0.0) || !isfinite(o->dt)) return DI_FAIL(err, DI_EINVAL, "--dt: need a finite time step > 0 (d0/c), got %g", o->dt);
+  if (!(o->v > 0.0) || !isfinite(o->v)) return DI_FAIL(err, DI_EINVAL, "--v: need a finite relative speed > 0 (c), got %g", o->v);
+  if (!(o->b >= 0.0 && o->b < 1.0)) return DI_FAIL(err, DI_EINVAL, "--b: need an impact parameter in [0, 1) (units of R1 + R2), got %g", o->b);
+  if (!isfinite(o->ux) || !isfinite(o->uy)) return DI_FAIL(err, DI_EINVAL, "--u: need a finite common velocity (c)");
+  if (!(o->gap_eps > 0.0 && o->gap_eps < 1.0)) return DI_FAIL(err, DI_EINVAL, "--gap-eps: need a value in (0, 1), got %g", o->gap_eps);
+  if (!(o->end_eps > 0.0 && o->end_eps < 1.0)) return DI_FAIL(err, DI_EINVAL, "--end-eps: need a value in (0, 1), got %g", o->end_eps);
+  if (!(o->contact_frac > 0.0 && o->contact_frac < 1.0))
+    return DI_FAIL(err, DI_EINVAL, "--contact-frac: need a value in (0, 1), got %g", o->contact_frac);
+  const struct di_body *bb[2] = { b0, b1 };
+  for (int k = 0; k < 2; k++)
+    if (!bb[k] || bb[k]->model != &di_model_lattice)
+      return DI_FAIL(err, DI_EINVAL, "--model: body %d must be model A (lattice); model B has no surface x yet (got %s)",
+                     k + 1, bb[k] ? bb[k]->model->name : "none");
+  return DI_OK;
+}
+
+/* Springs (and the bodies' own wall, cut at this height) into f of both, then the pair forces. */
+static int forces(struct crun *R, struct di_error *err)
+{
+  struct di_pair_set a[2];
+  for (int k = 0; k < 2; k++) {
+    const struct di_body *b = &R->L[k]->body;
+    struct di_state *s = &R->s[k];
+    const int N = R->L[k]->npoints;
+    b->model->force(b, s->q, s->f, s->work);
+    s->force_evals++;
+    s->f_valid = 1;
+    a[k] = (struct di_pair_set){ s->q, s->q + N, NULL, N, s->f, s->f + N, 0, 0 };
+  }
+  return di_pair_eval(&R->law, &a[0], &a[1], R->cells, &R->sum, NULL, err);
+}
+
+/* Rest lattices, body 1 at vertical centre distance dy above body 0. */
+static void place(struct crun *R, double dy)
+{
+  for (int k = 0; k < 2; k++) {
+    const struct di_lattice *L = R->L[k];
+    const int N = L->npoints;
+    const double x = k ? R->xoff : 0.0, y = k ? R->ym + 0.5 * dy : R->ym - 0.5 * dy;
+    for (int i = 0; i < N; i++) {
+      R->s[k].q[i] = x + L->x0[i];
+      R->s[k].q[N + i] = y + L->y0[i];
+    }
+    R->s[k].f_valid = 0;
+  }
+}
+
+static double rest_pair_energy(struct crun *R, double dy, struct di_error *err, int *rc)
+{
+  place(R, dy);
+  struct di_pair_set a[2];
+  for (int k = 0; k < 2; k++) {
+    const int N = R->L[k]->npoints;
+    a[k] = (struct di_pair_set){ R->s[k].q, R->s[k].q + N, NULL, N, NULL, NULL, 0, 0 };
+  }
+  struct di_pair_sum sum;
+  *rc = di_pair_eval(&R->law, &a[0], &a[1], R->cells, &sum, NULL, err);
+  return sum.energy;
+}
+
+/* Centre distance dy where the rest pair energy equals target (bisection; the energy falls with dy). */
+static int find_gap(struct crun *R, double target, double *dy, struct di_error *err)
+{
+  const double R0 = R->L[0]->body.radius, R1 = R->L[1]->body.radius;
+  double hi = R0 + R1 + R->law.rc + 1.0, lo = hi;
+  int rc = 0;
+  while (rest_pair_energy(R, lo, err, &rc) <= target && !rc)
+    if ((lo -= 0.25) <= 0.0) return DI_FAIL(err, DI_ENUMERIC, "collide: no pair energy at any start separation");
+  for (int it = 0; it < 200 && !rc && hi - lo > 1e-14 * hi; it++) {
+    const double mid = 0.5 * (lo + hi);
+    if (rest_pair_energy(R, mid, err, &rc) > target) lo = mid; else hi = mid;
+  }
+  *dy = ldexp(ceil(ldexp(hi, 30)), -30);   /* on a coarse grid: ym +- dy/2 exact */
+  return rc;
+}
+
+/* Rigid velocities: the CM-frame approach along y plus the boost u. */
+static void set_velocities(struct crun *R, const struct di_collide_opts *o)
+{
+  const double M0 = R->L[0]->body.mass, M1 = R->L[1]->body.mass;
+  const double vy[2] = { o->v * M1 / (M0 + M1), -o->v * M0 / (M0 + M1) };
+  for (int k = 0; k < 2; k++) {
+    const int N = R->L[k]->npoints;
+    for (int i = 0; i < N; i++) {
+      R->s[k].p[i] = o->ux;
+      R->s[k].p[N + i] = vy[k] + o->uy;
+    }
+  }
+}
+
+/* One step of the splitting scheme on both states with the shared force. */
+static int step(struct crun *R, const struct di_scheme *sc, double dt, struct di_error *err)
+{
+  for (int i = 0; i <= sc->stages; i++) {
+    if (sc->b[i] != 0.0) {
+      if (!R->s[0].f_valid) { int rc = forces(R, err); if (rc) return rc; }
+      for (int k = 0; k < 2; k++) {
+        const size_t n = R->L[k]->body.n;
+        double *p = R->s[k].p, *f = R->s[k].f, h = sc->b[i] * dt;
+        for (size_t j = 0; j < n; j++) p[j] += h * f[j];
+      }
+    }
+    if (i < sc->stages)
+      for (int k = 0; k < 2; k++) {
+        R->L[k]->body.model->flow0(&R->L[k]->body, sc->a[i] * dt, R->s[k].q, R->s[k].p);
+        R->s[k].f_valid = 0;
+      }
+  }
+  for (int k = 0; k < 2; k++) R->s[k].t += dt;
+  return R->s[0].f_valid ? DI_OK : forces(R, err);
+}
+
+static double total_energy(const struct crun *R)
+{
+  double E = R->sum.energy;
+  for (int k = 0; k < 2; k++) {
+    const struct di_body *b = &R->L[k]->body;
+    E += b->model->energy(b, R->s[k].q, R->s[k].p, R->s[k].work);
+  }
+  return E;
+}
+
+/* Total momentum (x, y) and angular momentum about the origin (point masses m = 1). */
+static void moments(const struct crun *R, double P[3])
+{
+  P[0] = P[1] = P[2] = 0.0;
+  for (int k = 0; k < 2; k++) {
+    const int N = R->L[k]->npoints;
+    const double *q = R->s[k].q, *p = R->s[k].p;
+    for (int i = 0; i < N; i++) {
+      P[0] += p[i];
+      P[1] += p[N + i];
+      P[2] += q[i] * p[N + i] - q[N + i] * p[i];
+    }
+  }
+}
+
+static void rel_velocity(const struct crun *R, struct di_motion m[2], double g[2])
+{
+  for (int k = 0; k < 2; k++) R->L[k]->body.model->motion(&R->L[k]->body, R->s[k].q, R->s[k].p, &m[k]);
+  g[0] = m[1].vx - m[0].vx;
+  g[1] = m[1].vy - m[0].vy;
+}
+
+/* Per-step bookkeeping; returns 1 when the end criterion is met. */
+static int observe_step(struct crun *R, const struct di_collide_opts *o, struct di_ctime *ct, double E0,
+                        const double M0[3], int *touched, struct di_collide_result *res)
+{
+  const double fn = R->sum.fx[1] * R->n[0] + R->sum.fy[1] * R->n[1];
+  if (fn > res->peak_force) res->peak_force = fn;
+  di_ctime_push(ct, R->s[0].t, fn);   /* cannot fail after init */
+  res->energy_error = fmax(res->energy_error, fabs(total_energy(R) - E0) / fabs(E0));
+  double M[3];
+  moments(R, M);
+  res->dP = fmax(res->dP, fabs(M[0] - M0[0]) + fabs(M[1] - M0[1]));
+  res->dL = fmax(res->dL, fabs(M[2] - M0[2]));
+  if (o->observe) o->observe(o->observe_ctx, &R->s[0], &R->s[1]);
+  *touched |= R->sum.npairs > 0;
+  if (!*touched || R->sum.energy > o->end_eps * res->k_in) return 0;
+  struct di_motion m[2];
+  double g[2];
+  rel_velocity(R, m, g);
+  return g[0] * R->n[0] + g[1] * R->n[1] > 0.0;
+}
+
+static int time_loop(struct crun *R, const struct di_collide_opts *o, struct di_ctime *ct, struct di_collide_result *res,
+                     struct di_error *err)
+{
+  int rc = forces(R, err);
+  if (rc) return rc;
+  const double E0 = total_energy(R);
+  double M0[3];
+  moments(R, M0);
+  di_ctime_push(ct, 0.0, R->sum.fx[1] * R->n[0] + R->sum.fy[1] * R->n[1]);
+  const double tmax = o->tmax > 0.0 ? o->tmax
+                                    : 4.0 * res->gap / o->v + 50.0 * (R->L[0]->body.radius + R->L[1]->body.radius) + 100.0;
+  int touched = 0;
+  while (R->s[0].t < tmax) {
+    if ((rc = step(R, o->scheme, o->dt, err))) return rc;
+    res->steps++;
+    if (!isfinite(R->s[0].p[0]) || !isfinite(R->s[1].p[0]))
+      return DI_FAIL(err, DI_ENUMERIC, "collide: NaN at t = %g (reduce --dt)", R->s[0].t);
+    if (observe_step(R, o, ct, E0, M0, &touched, res)) { res->t_end = R->s[0].t; return DI_OK; }
+  }
+  return DI_FAIL(err, DI_ENUMERIC, "collide: no separation before t = %g d0/c", tmax);
+}
+
+/* Observables after the end criterion. */
+static void finish(const struct crun *R, const struct di_collide_opts *o, const double g_in[2], struct di_collide_result *res)
+{
+  struct di_motion m[2];
+  double g[2];
+  rel_velocity(R, m, g);
+  memcpy(res->g_in, g_in, 2 * sizeof(double));
+  memcpy(res->g_out, g, 2 * sizeof(double));
+  const double *n = R->n, *t = R->t;
+  res->e = -(g[0] * n[0] + g[1] * n[1]) / (g_in[0] * n[0] + g_in[1] * n[1]);
+  for (int k = 0; k < 2; k++) {
+    const struct di_body *b = &R->L[k]->body;
+    res->omega_out[k] = m[k].omega;
+    res->n_points[k] = R->L[k]->npoints;
+    const double E = b->model->energy(b, R->s[k].q, R->s[k].p, R->s[k].work);
+    res->energy_left[k] = E - 0.5 * b->mass * (m[k].vx * m[k].vx + m[k].vy * m[k].vy) -
+                          (m[k].inertia > 0.0 ? 0.5 * m[k].L * m[k].L / m[k].inertia : 0.0);
+  }
+  const double spin = R->L[0]->body.radius * m[0].omega + R->L[1]->body.radius * m[1].omega;
+  const double gt_in = g_in[0] * t[0] + g_in[1] * t[1], gt_out = g[0] * t[0] + g[1] * t[1] - spin;
+  res->e_t = o->b > 0.0 ? gt_out / gt_in : NAN;
+}
+
+/* The height ym of the midline between the centres: 1.5 2^k, with every point of both bodies
+ * within [2^k, 2^(k+1)) and that floor above each body's own wall law (a0 y > cut + 20). In one
+ * binade the float grid is symmetric about ym, so a reflection y -> 2 ym - y is exact in
+ * every drift and start position (the mirror test's bitwise start). */
+static double mirror_height(const struct crun *R, const struct di_body *b0, const struct di_body *b1)
+{
+  const double ext = 0.5 * (b0->radius + b1->radius + R->law.rc + 1.0) + fmax(b0->radius, b1->radius) + 4.0;
+  double floor_y = 2.0 * ext;
+  for (int k = 0; k < 2; k++) {
+    struct di_contact own;
+    const struct di_contact *c = di_body_contact(k ? b1 : b0, &own);
+    if (c->law != &di_contact_law_none && c->a0 > 0.0) floor_y = fmax(floor_y, (c->cut + 20.0) / c->a0);
+  }
+  return 1.5 * ldexp(1.0, (int)ceil(log2(floor_y)));
+}
+
+static int crun_alloc(struct crun *R, const struct di_body *b0, const struct di_body *b1, const struct di_collide_opts *o,
+                      struct di_error *err)
+{
+  memset(R, 0, sizeof *R);
+  R->L[0] = (const struct di_lattice *)b0;
+  R->L[1] = (const struct di_lattice *)b1;
+  int rc = di_pair_law_init(&R->law, o->v0 > 0.0 ? o->v0 : 0.5 * o->a0, o->a0, o->r0, o->cut, err);
+  if (rc) return rc;
+  for (int k = 0; k < 2; k++)
+    if ((rc = di_state_alloc(&R->s[k], k ? b1 : b0, err))) return rc;
+  if (!(R->cells = di_pair_cells_alloc())) return DI_FAIL(err, DI_ENOMEM, "collide: out of memory (cell list)");
+  R->n[0] = o->b;
+  R->n[1] = sqrt(1.0 - o->b * o->b);
+  R->t[0] = -R->n[1];
+  R->t[1] = R->n[0];
+  R->xoff = o->b * (b0->radius + b1->radius);
+  R->ym = mirror_height(R, b0, b1);
+  return DI_OK;
+}
+
+static void crun_free(struct crun *R)
+{
+  for (int k = 0; k < 2; k++) di_state_free(&R->s[k]);
+  di_pair_cells_free(R->cells);
+}
+
+int di_collide_run(const struct di_body *b0, const struct di_body *b1, const struct di_collide_opts *o,
+                   struct di_collide_result *res, struct di_error *err)
+{
+  memset(res, 0, sizeof *res);
+  int rc = check_opts(b0, b1, o, err);
+  if (rc) return rc;
+  struct crun R;
+  struct di_ctime ct;
+  if ((rc = di_ctime_init(&ct, o->contact_frac, 0))) { return DI_FAIL(err, rc, "collide: out of memory (force history)"); }
+  if ((rc = crun_alloc(&R, b0, b1, o, err))) goto out;
+  const double mu = b0->mass * b1->mass / (b0->mass + b1->mass);
+  res->k_in = 0.5 * mu * o->v * o->v;
+  double dy = 0.0;
+  if ((rc = find_gap(&R, o->gap_eps * res->k_in, &dy, err))) goto out;
+  place(&R, dy);
+  res->gap = dy - b0->radius - b1->radius;
+  set_velocities(&R, o);
+  struct di_motion m[2];
+  double g_in[2];
+  rel_velocity(&R, m, g_in);
+  if ((rc = time_loop(&R, o, &ct, res, err))) goto out;
+  res->contact_time = di_ctime_span(&ct);
+  finish(&R, o, g_in, res);
+out:
+  crun_free(&R);
+  di_ctime_free(&ct);
+  return rc;
+}
