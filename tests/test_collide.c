@@ -161,22 +161,33 @@ static void off_centre(const struct di_lattice *L0, const struct di_lattice *L1,
   test_true(r.dP <= 1e-13 * Pscale && r.dL <= 1e-13 * Lscale && r.e > 0 && r.e <= 1.0 && isfinite(r.e_t), what);
 }
 
-/* The mirror pair at 2v against the wall impact at v with wall stiffness 2 a0 (a number, not an assertion). */
+/* The mirror pair at 2v against the wall impact at v with wall stiffness 2 a0 (a number, not an
+ * assertion): sym4 at two dt, so the difference is seen to be above the time-step error. */
 static void mirror_vs_wall(const struct di_lattice *L0, const struct di_lattice *L1, double v)
 {
-  struct di_collide_result c = run(L0, L1, "verlet", 2 * v, 0, 0.005, 0, 0, NULL);
   struct di_lattice *W = lattice(THETA, 2 * A0);
-  struct di_impact_opts o;
-  di_impact_opts_default(&o);
-  o.scheme = di_scheme_find("verlet");
-  o.dt = 0.005;
-  o.v = v;
-  struct di_impact_result r;
-  struct di_error err;
-  int rc = di_impact_run(&W->body, &o, &r, &err);
-  printf("mirror pair at v_rel = %g (pair a0 %g) e = %.6f; wall impact at v = %g (wall a0 %g) e = %.6f; difference %.3g\n",
-         2 * v, A0, c.e, v, 2 * A0, rc ? NAN : r.e, rc ? NAN : c.e - r.e);
-  test_true(rc == 0 && c.e > 0 && c.e <= 1 && r.e > 0 && r.e <= 1, "mirror pair and wall impact both run");
+  double diff[2] = { NAN, NAN };
+  int ok = 1;
+  for (int i = 0; i < 2; i++) {
+    const double dt = i ? 0.005 : 0.01;
+    struct di_collide_result c = run(L0, L1, "sym4", 2 * v, 0, dt, 0, 0, NULL);
+    struct di_impact_opts o;
+    di_impact_opts_default(&o);
+    o.scheme = di_scheme_find("sym4");
+    o.dt = dt;
+    o.v = v;
+    struct di_impact_result r;
+    struct di_error err;
+    const int rc = di_impact_run(&W->body, &o, &r, &err);
+    ok &= rc == 0 && c.e > 0 && c.e <= 1 && r.e > 0 && r.e <= 1;
+    if (!rc) diff[i] = c.e - r.e;
+    printf("mirror pair at v_rel = %g (pair a0 %g), sym4 dt %g: e = %.9f; wall impact at v = %g (wall a0 %g): e = %.9f; "
+           "difference %.3g (t_c %.4f vs %.4f, peak force %.4f vs %.4f)\n",
+           2 * v, A0, dt, c.e, v, 2 * A0, rc ? NAN : r.e, diff[i], c.contact_time, r.contact_time, c.peak_force, r.peak_force);
+  }
+  char what[200];
+  snprintf(what, sizeof what, "mirror pair and wall impact both run; e difference %.3g (dt 0.01), %.3g (dt 0.005)", diff[0], diff[1]);
+  test_true(ok, what);
   di_lattice_free(W);
 }
 
