@@ -147,6 +147,9 @@ static void mirror_exact(double v)
   snprintf(what, sizeof what, "theta = 0 mirror images stay mirror-symmetric: max position error %.2g (verlet), %.2g (sym4) <= 1e-12",
            M.err, M4.err);
   test_true(M.err <= 1e-12 && M4.err <= 1e-12 && M.have_ym && r.e > 0.5 && r4.e > 0.5, what);
+  snprintf(what, sizeof what, "symmetric head-on: impulse along y (n_imp x %.2g), e_imp = e (|diff| %.2g)", r.n_imp[0],
+           fabs(r.e_imp - r.e));
+  test_true(fabs(r.n_imp[0]) <= 1e-10 && fabs(r.e_imp - r.e) <= 1e-12, what);
   free(M.map);
   di_lattice_free(Z);
 }

@@ -51,6 +51,10 @@ struct di_collide_result {
   double e;             /* normal COR: -(g_out . n) / (g_in . n), g = v1_com - v0_com */
   double e_t;           /* tangential COR of the contact points: (gc_out . t) / (gc_in . t), gc = g - (R0 w0 + R1 w1) t;
                            +1 = smooth (tangential motion kept); NaN for b = 0 */
+  double e_imp;         /* the same along the impulse direction n_imp = (g_out - g_in)/|g_out - g_in| (= body 1's
+                           momentum change, by momentum conservation): the apse line, which for b > 0 differs
+                           from n because the line of centres turns during a soft contact; e_imp = e at b = 0 */
+  double n_imp[2];      /* that direction */
   double g_in[2], g_out[2]; /* relative COM velocity before / after, c */
   double omega_out[2];  /* spin L/I of each body after, c/d0 (counter-clockwise +) */
   double contact_time;  /* d0/c, from the normal pair force history (di_ctime) */

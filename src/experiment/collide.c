@@ -246,6 +246,10 @@ static void finish(const struct crun *R, const struct di_collide_opts *o, const 
   const double spin = R->L[0]->body.radius * m[0].omega + R->L[1]->body.radius * m[1].omega;
   const double gt_in = g_in[0] * t[0] + g_in[1] * t[1], gt_out = g[0] * t[0] + g[1] * t[1] - spin;
   res->e_t = o->b > 0.0 ? gt_out / gt_in : NAN;
+  const double dg[2] = { g[0] - g_in[0], g[1] - g_in[1] }, dn = hypot(dg[0], dg[1]);
+  res->n_imp[0] = dn > 0.0 ? dg[0] / dn : n[0];
+  res->n_imp[1] = dn > 0.0 ? dg[1] / dn : n[1];
+  res->e_imp = -(g[0] * res->n_imp[0] + g[1] * res->n_imp[1]) / (g_in[0] * res->n_imp[0] + g_in[1] * res->n_imp[1]);
 }
 
 /* The height ym of the midline between the centres: 1.5 2^k, with every point of both bodies
