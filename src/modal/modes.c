@@ -245,31 +245,12 @@ static int push_mode(struct di_mode_table *t, int *cap, const struct di_mode *md
   return 0;
 }
 
-int di_modes_build(int nmax, double kmax, double sigma, int with_torsion, double dx,
-                   struct di_mode_table **out, struct di_error *err)
+/* Grid of the scaled frequency function for all n at once (fgrid[n nx + i] at
+ * x_i = i dx, clamped to kmax): one gsl_sf_bessel_Jn_array call per argument
+ * (downward recurrence, stable). */
+static void modes_grid(int nmax, double kmax, double sigma, double dx, int nx, double *fgrid, double *jk, double *jq)
 {
-  *out = NULL;
-  if (nmax < 0 || nmax > 2000) return DI_FAIL(err, DI_EINVAL, "nmax must be in [0, 2000], got %d", nmax);
-  if (!(kmax > 0.0) || !isfinite(kmax) || kmax > 2000.0)
-    return DI_FAIL(err, DI_EINVAL, "kmax must be in (0, 2000], got %g", kmax);
-  if (!(sigma > -1.0 && sigma < 1.0)) return DI_FAIL(err, DI_EINVAL, "sigma must be in (-1, 1), got %g", sigma);
-  if (dx <= 0.0) dx = 0.01;
   const double rq = ratio_lt(sigma);
-
-  struct di_mode_table *t = calloc(1, sizeof *t);
-  int nx = (int)ceil(kmax / dx) + 1;   /* grid x_i = i dx, last point clamped to kmax */
-  double *fgrid = malloc(sizeof(double) * (size_t)nx * (size_t)(nmax + 1));
-  double *jk = malloc(sizeof(double) * (size_t)(nmax + 2)), *jq = malloc(sizeof(double) * (size_t)(nmax + 2));
-  gsl_root_fsolver *solver = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
-  int cap = 0, rc = DI_OK;
-  if (!t || !fgrid || !jk || !jq || !solver) { rc = DI_FAIL(err, DI_ENOMEM, "out of memory for the mode table"); goto out; }
-  t->sigma = sigma;
-  t->nmax = nmax;
-  t->kmax = kmax;
-  t->min_gap = INFINITY;
-
-  /* Grid of the scaled frequency function for all n at once: one
-   * gsl_sf_bessel_Jn_array call per argument (downward recurrence, stable). */
   for (int i = 0; i < nx; i++) {
     double x = fmin(i * dx, kmax);
     if (i == 0) x = 0.5 * dx;
@@ -286,52 +267,82 @@ int di_modes_build(int nmax, double kmax, double sigma, int with_torsion, double
       fgrid[(size_t)n * nx + i] = v;
     }
   }
+}
 
-  /* Cos parity, n = 0 (breathing) .. nmax: sign changes -> Brent. */
-  for (int n = 0; n <= nmax; n++) {
-    const double *f = fgrid + (size_t)n * nx;
-    struct fparams fp = { n, sigma, 0 };
-    int l = 0;
-    double prev = -1.0;
-    for (int i = 0; i + 1 < nx; i++) {
-      double xa = i == 0 ? 0.5 * dx : i * dx, xb = fmin((i + 1) * dx, kmax);
-      if (!isfinite(f[i]) || !isfinite(f[i + 1])) continue;
-      if ((f[i] < 0) == (f[i + 1] < 0) && f[i + 1] != 0.0) continue;
+/* Cos parity of order n (n = 0: breathing): sign changes of its grid row -> Brent. */
+static int modes_cos_roots(struct di_mode_table *t, int *cap, gsl_root_fsolver *solver, int n, const double *f, int nx,
+                           double dx, struct di_error *err)
+{
+  const double kmax = t->kmax, sigma = t->sigma;
+  struct fparams fp = { n, sigma, 0 };
+  int l = 0;
+  double prev = -1.0;
+  for (int i = 0; i + 1 < nx; i++) {
+    double xa = i == 0 ? 0.5 * dx : i * dx, xb = fmin((i + 1) * dx, kmax);
+    if (!isfinite(f[i]) || !isfinite(f[i + 1])) continue;
+    if ((f[i] < 0) == (f[i + 1] < 0) && f[i + 1] != 0.0) continue;
+    double root;
+    if (f[i + 1] == 0.0) root = xb;
+    else if (polish(solver, &fp, xa, xb, &root))
+      return DI_FAIL(err, DI_ELIB, "root polishing failed for n = %d near k_l R = %g", n, xa);
+    if (!(root > 0.0 && root <= kmax)) continue;
+    struct di_mode md = { .n = n, .l = l, .parity = DI_MODE_COS, .kR = root, .omega = root * di_modal_cl(sigma) };
+    if (mode_fill(&md, sigma)) return DI_FAIL(err, DI_ENUMERIC, "mode (n = %d, k_l R = %g) cannot be normalised", n, root);
+    if (push_mode(t, cap, &md)) return DI_FAIL(err, DI_ENOMEM, "out of memory for the mode table");
+    if (l > 0 && root - prev < t->min_gap) t->min_gap = root - prev;
+    prev = root;
+    l++;
+  }
+  return DI_OK;
+}
+
+/* n = 0 torsion (other parity): zeros of J_2(q), q > 0; q = 0 is the rigid rotation. */
+static int modes_torsion_roots(struct di_mode_table *t, int *cap, gsl_root_fsolver *solver, int nx, double dx,
+                               struct di_error *err)
+{
+  const double kmax = t->kmax, sigma = t->sigma;
+  struct fparams fp = { 0, sigma, 1 };
+  int l = 0;
+  double fa = torsion_fun(0.5 * dx, sigma);
+  for (int i = 0; i + 1 < nx; i++) {
+    double xa = i == 0 ? 0.5 * dx : i * dx, xb = fmin((i + 1) * dx, kmax);
+    double fb = torsion_fun(xb, sigma);
+    if ((fa < 0) != (fb < 0)) {
       double root;
-      if (f[i + 1] == 0.0) root = xb;
-      else if (polish(solver, &fp, xa, xb, &root)) {
-        rc = DI_FAIL(err, DI_ELIB, "root polishing failed for n = %d near k_l R = %g", n, xa);
-        goto out;
-      }
-      if (!(root > 0.0 && root <= kmax)) continue;
-      struct di_mode md = { .n = n, .l = l, .parity = DI_MODE_COS, .kR = root,
-                            .omega = root * di_modal_cl(sigma) };
-      if (mode_fill(&md, sigma)) { rc = DI_FAIL(err, DI_ENUMERIC, "mode (n = %d, k_l R = %g) cannot be normalised", n, root); goto out; }
-      if (push_mode(t, &cap, &md)) { rc = DI_FAIL(err, DI_ENOMEM, "out of memory for the mode table"); goto out; }
-      if (l > 0 && root - prev < t->min_gap) t->min_gap = root - prev;
-      prev = root;
-      l++;
+      if (polish(solver, &fp, xa, xb, &root)) return DI_FAIL(err, DI_ELIB, "root polishing failed (torsion)");
+      struct di_mode md = { .n = 0, .l = l++, .parity = DI_MODE_TORSION, .kR = root, .omega = root * di_modal_cl(sigma) };
+      if (mode_fill(&md, sigma) || push_mode(t, cap, &md)) return DI_FAIL(err, DI_ENOMEM, "torsional mode failed");
     }
+    fa = fb;
   }
+  return DI_OK;
+}
 
-  /* n = 0 torsion (other parity): zeros of J_2(q), q > 0; q = 0 is the rigid rotation. */
-  if (with_torsion) {
-    struct fparams fp = { 0, sigma, 1 };
-    int l = 0;
-    double fa = torsion_fun(0.5 * dx, sigma);
-    for (int i = 0; i + 1 < nx; i++) {
-      double xa = i == 0 ? 0.5 * dx : i * dx, xb = fmin((i + 1) * dx, kmax);
-      double fb = torsion_fun(xb, sigma);
-      if ((fa < 0) != (fb < 0)) {
-        double root;
-        if (polish(solver, &fp, xa, xb, &root)) { rc = DI_FAIL(err, DI_ELIB, "root polishing failed (torsion)"); goto out; }
-        struct di_mode md = { .n = 0, .l = l++, .parity = DI_MODE_TORSION, .kR = root,
-                              .omega = root * di_modal_cl(sigma) };
-        if (mode_fill(&md, sigma) || push_mode(t, &cap, &md)) { rc = DI_FAIL(err, DI_ENOMEM, "torsional mode failed"); goto out; }
-      }
-      fa = fb;
-    }
-  }
+int di_modes_build(int nmax, double kmax, double sigma, int with_torsion, double dx,
+                   struct di_mode_table **out, struct di_error *err)
+{
+  *out = NULL;
+  if (nmax < 0 || nmax > 2000) return DI_FAIL(err, DI_EINVAL, "nmax must be in [0, 2000], got %d", nmax);
+  if (!(kmax > 0.0) || !isfinite(kmax) || kmax > 2000.0)
+    return DI_FAIL(err, DI_EINVAL, "kmax must be in (0, 2000], got %g", kmax);
+  if (!(sigma > -1.0 && sigma < 1.0)) return DI_FAIL(err, DI_EINVAL, "sigma must be in (-1, 1), got %g", sigma);
+  if (dx <= 0.0) dx = 0.01;
+
+  struct di_mode_table *t = calloc(1, sizeof *t);
+  int nx = (int)ceil(kmax / dx) + 1;   /* grid x_i = i dx, last point clamped to kmax */
+  double *fgrid = malloc(sizeof(double) * (size_t)nx * (size_t)(nmax + 1));
+  double *jk = malloc(sizeof(double) * (size_t)(nmax + 2)), *jq = malloc(sizeof(double) * (size_t)(nmax + 2));
+  gsl_root_fsolver *solver = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
+  int cap = 0, rc = DI_OK;
+  if (!t || !fgrid || !jk || !jq || !solver) { rc = DI_FAIL(err, DI_ENOMEM, "out of memory for the mode table"); goto out; }
+  t->sigma = sigma;
+  t->nmax = nmax;
+  t->kmax = kmax;
+  t->min_gap = INFINITY;
+  modes_grid(nmax, kmax, sigma, dx, nx, fgrid, jk, jq);
+  for (int n = 0; n <= nmax && !rc; n++) rc = modes_cos_roots(t, &cap, solver, n, fgrid + (size_t)n * nx, nx, dx, err);
+  if (!rc && with_torsion) rc = modes_torsion_roots(t, &cap, solver, nx, dx, err);
+  if (rc) goto out;
   *out = t;
   t = NULL;
 out:
