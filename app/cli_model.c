@@ -45,11 +45,23 @@ static void refuse_foreign(struct cli *c, const struct di_model *m)
       if ((d->flags & (DI_PARAM_SHARED | DI_PARAM_HIDDEN)) || di_param_find(m->params, d->name) || !cli_has(c, d->name))
         continue;
       char owners[200] = "";
+      /* name the owners of m's own body shape when there are any, else every owner */
+      int same = 0;
       for (int j = 0; di_models[j]; j++)
-        if (di_param_find(di_models[j]->params, d->name))
-          snprintf(owners + strlen(owners), sizeof owners - strlen(owners), "%s--model %s", *owners ? " or " : "",
-                   di_models[j]->name);
-      cli_bad(c, "--%s applies to %s only (not to model %s)%s", d->name, owners, m->name, cli_origin(c, d->name));
+        same |= di_param_find(di_models[j]->params, d->name) && strcmp(di_models[j]->body, m->body) == 0;
+      for (int j = 0; di_models[j]; j++) {
+        if (!di_param_find(di_models[j]->params, d->name) || (same && strcmp(di_models[j]->body, m->body) != 0)) continue;
+        /* a disk model is named alone (as before bodies); another shape adds its --body */
+        char who[96];
+        if (strcmp(di_models[j]->body, di_models[0]->body) == 0) snprintf(who, sizeof who, "--model %s", di_models[j]->name);
+        else snprintf(who, sizeof who, "--model %s --body %s", di_models[j]->name, di_models[j]->body);
+        if (!strstr(owners, who))
+          snprintf(owners + strlen(owners), sizeof owners - strlen(owners), "%s%s", *owners ? " or " : "", who);
+      }
+      char self[96];
+      if (strcmp(m->body, di_models[0]->body) == 0) snprintf(self, sizeof self, "%s", m->name);
+      else snprintf(self, sizeof self, "%s, body %s", m->name, m->body);
+      cli_bad(c, "--%s applies to %s only (not to model %s)%s", d->name, owners, self, cli_origin(c, d->name));
     }
 }
 

@@ -6,6 +6,7 @@
 #include "cli.h"
 #include "diskimpact/table.h"
 #include "commands.h"
+#include "cmd_modes_sphere.h"
 #include "diskimpact/io.h"
 #include "diskimpact/modal.h"
 
@@ -20,6 +21,7 @@ static const struct cli_opt modes_opts[] = {
 
 int cmd_modes(int argc, char **argv)
 {
+  if (cmd_modes_wants_sphere(argc, argv)) return cmd_modes_sphere(argc, argv);
   struct cli c;
   int rc = cli_parse(&c, "modes", modes_opts, "[--nmax N --kmax K --sigma S] [--torsion] [--out F.csv]", argc, argv, 2);
   if (rc) return rc < 0 ? 0 : rc;

@@ -7,6 +7,8 @@
 #include <string.h>
 
 #include "diskimpact/diskimpact.h"
+#include "diskimpact/lattice3d.h"
+#include "diskimpact/sphere.h"
 #include "test_util.h"
 
 static void json_of(const struct di_body_params *bp, char *buf, size_t n)
@@ -66,7 +68,14 @@ int main(void)
 
   test_true(di_model_lookup(NULL, NULL, &err) == di_model_find("lattice"), "lookup: default model of body disk");
   test_true(di_model_lookup("modal", "disk", &err) == di_model_find("modal"), "lookup: modal is a disk model");
-  test_true(di_model_lookup(NULL, "sphere", &err) == NULL && strncmp(err.msg, "body:", 5) == 0, err.msg);
+  /* one name per body shape (issue 15): lattice and modal are a disk alone, a sphere with body "sphere" */
+  test_true(di_model_lookup("lattice", NULL, &err) == &di_model_lattice, "lookup: --model lattice alone is the disk");
+  test_true(di_model_lookup("lattice", "sphere", &err) == &di_model_lattice3d, "lookup: lattice + sphere = the lattice sphere");
+  test_true(di_model_lookup("modal", "sphere", &err) == &di_model_modal_sphere, "lookup: modal + sphere = the modal sphere");
+  test_true(di_model_lookup(NULL, "sphere", &err) == &di_model_lattice3d, "lookup: default model of body sphere");
+  test_true(di_model_lookup(NULL, "cube", &err) == NULL && strncmp(err.msg, "body:", 5) == 0, err.msg);
+  test_true(strcmp(di_model_names(NULL), "lattice|modal") == 0 && strcmp(di_body_names(), "disk|sphere") == 0,
+            "names listed once: lattice|modal, disk|sphere");
   test_true(di_model_lookup("sphere", NULL, &err) == NULL && strncmp(err.msg, "model:", 6) == 0, err.msg);
   test_true(strcmp(di_scheme_names(), "verlet|sym4|rkn4|bm4|rk4") == 0, "scheme names from the table, in table order");
   return test_summary();

@@ -15,7 +15,13 @@
 
 #include "diskimpact/model.h"
 
-extern const struct di_model di_model_lattice3d;
+extern const struct di_model di_model_lattice3d;   /* registered: --model lattice --body sphere */
+#include "diskimpact/param.h"
+struct di_body_estimate;
+/* Its parameter table (src/lattice3d/params3d.c): radius, theta, phi, a0, k2. */
+extern const struct di_param di_lattice3d_param_table[];
+int di_lattice3d_create_hook(const void *params, struct di_body **out, struct di_error *err);
+void di_lattice3d_estimate_hook(const void *params, struct di_body_estimate *e);
 
 struct di_lattice3d_params {
   double radius;        /* R in d0 (>= 2, <= 200); sites with |r| <= R (1 + 1e-12) are kept */

@@ -92,9 +92,16 @@ int di_sphere_ritz(int family, int l, double sigma, int nbasis, int nev, double 
  * 2D model B), so omega_j = omega_ct c_t/c = omega_ct / sqrt(2 (1 + sigma)).
  * H = P0^2/2 + sum_j (P_j^2 + omega_j^2 Q_j^2)/2 + W0 int exp(-a0 y) dOmega over
  * the lower hemisphere, W0 = M c^2 a0 R / (4 pi); q[0] = y0, q[1..N] = Q_j.
- * Model descriptor name "modal-sphere" (not registered in di_models[]). */
+ * Model descriptor name "modal", body "sphere" (registered in di_models[]). */
 struct di_model;
-extern const struct di_model di_model_modal_sphere;
+extern const struct di_model di_model_modal_sphere;   /* registered: --model modal --body sphere */
+#include "diskimpact/param.h"
+struct di_body;
+struct di_body_estimate;
+/* Its parameter table (src/sphere/params3d.c): lmax, wmax, sigma, a0, npanel. */
+extern const struct di_param di_sphere_modal_param_table[];
+int di_sphere_modal_create_hook(const void *params, struct di_body **out, struct di_error *err);
+void di_sphere_modal_estimate_hook(const void *params, struct di_body_estimate *e);
 
 struct di_sphere_modal_params {
   int lmax;             /* highest degree l of the m = 0 spheroidal modes kept (>= 0) */

@@ -4,12 +4,17 @@
 #include <math.h>
 #include <string.h>
 
+#include "diskimpact/lattice3d.h"
+#include "diskimpact/sphere.h"
+
 #define DI_MODELS_MAX 16
 
 /* The registry: adding a library model is one line here. */
 const struct di_model *di_models[DI_MODELS_MAX + 1] = {
   &di_model_lattice,
   &di_model_modal,
+  &di_model_lattice3d,      /* --model lattice --body sphere (after the disks: --model lattice alone is the disk) */
+  &di_model_modal_sphere,   /* --model modal --body sphere */
   NULL,
 };
 
@@ -18,8 +23,8 @@ int di_model_register(const struct di_model *m, struct di_error *err)
   int n = 0;
   for (; di_models[n]; n++)
     if (di_models[n] == m) return DI_OK;
-    else if (strcmp(di_models[n]->name, m->name) == 0)
-      return DI_FAIL(err, DI_EINVAL, "model: the name '%s' is registered already", m->name);
+    else if (strcmp(di_models[n]->name, m->name) == 0 && strcmp(di_models[n]->body, m->body ? m->body : "") == 0)
+      return DI_FAIL(err, DI_EINVAL, "model: the name '%s' (body %s) is registered already", m->name, m->body);
   if (m->params_size > DI_PARAMS_MAX && m->params_offset == offsetof(struct di_body_params, any))
     return DI_FAIL(err, DI_EINVAL, "model %s: its params take %zu bytes, more than DI_PARAMS_MAX = %d", m->name,
                    m->params_size, DI_PARAMS_MAX);
@@ -51,8 +56,12 @@ const char *di_model_names(const char *body)
 {
   static char buf[256];
   buf[0] = '\0';
-  for (int i = 0; di_models[i]; i++)
-    if (!body || strcmp(di_models[i]->body, body) == 0) join(buf, sizeof buf, di_models[i]->name);
+  for (int i = 0; di_models[i]; i++) {
+    if (body && strcmp(di_models[i]->body, body) != 0) continue;
+    int seen = 0;   /* a name may stand for one model per body shape: list it once */
+    for (int j = 0; j < i; j++) seen |= (!body || strcmp(di_models[j]->body, body) == 0) && strcmp(di_models[j]->name, di_models[i]->name) == 0;
+    if (!seen) join(buf, sizeof buf, di_models[i]->name);
+  }
   return buf;
 }
 
@@ -73,6 +82,9 @@ const struct di_model *di_model_lookup(const char *model, const char *body, stru
   if (model) {
     const struct di_model *m = di_model_find(model);
     if (!m) return DI_FAIL(err, DI_EINVAL, "model: '%s' is not accepted; expected %s", model, di_model_names(NULL)), NULL;
+    /* one name may stand for one model per body shape (lattice: the disk and the sphere) */
+    for (int i = 0; body && di_models[i]; i++)
+      if (strcmp(di_models[i]->name, model) == 0 && strcmp(di_models[i]->body, body) == 0) return di_models[i];
     if (body && strcmp(m->body, body) != 0)
       return DI_FAIL(err, DI_EINVAL, "body: model %s is a %s, not a %s; for body %s use model %s", model, m->body, body, body,
                      *di_model_names(body) ? di_model_names(body) : "(none registered yet)"), NULL;

@@ -97,6 +97,7 @@ void di_impact_json(FILE *fp, const struct di_body *b, const struct di_body_para
   const double tu = b->radius / b->c, lu = b->radius, eu = b->mass * b->c * b->c, fu = eu / b->radius;
   fputc('{', fp);
   json_str(fp, "model", b->model->name, 1);
+  if (b->model->body && strcmp(b->model->body, "disk") != 0) json_str(fp, "body", b->model->body, 1);   /* disks: unchanged */
   di_jprintf(fp, "\"v\": %.17g, \"e\": %.17g, \"contact_time\": %.17g, \"energy_error\": %.17g, ", v, r->e,
              r->contact_time / tu, r->energy_error);
   di_jprintf(fp, "\"steps\": %zu, \"force_evals\": %zu, ", r->steps, r->force_evals);

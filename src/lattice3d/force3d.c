@@ -1,5 +1,5 @@
 /* Model A in 3D, dynamics: spring and wall forces, energy, and the model
- * vtable "lattice-sphere" (docs/lattice3d.md).
+ * vtable "lattice", body "sphere" (docs/lattice3d.md).
  *
  * Springs: (k/2)(|r_ij| - r0)^2 with k = 1, r0 = d0 (NN) and k = k2, r0 =
  * sqrt(2) d0 (NNN), so the rest lattice is force-free.  Wall: V0 exp(-a0 y)
@@ -20,6 +20,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "diskimpact/body.h"
 #include "diskimpact/integrate.h"
 #include "diskimpact/rng.h"
 
@@ -408,7 +409,14 @@ static int l3_size(const struct di_body *b) { return L3(b)->npoints; }
 static void l3_free(struct di_body *b) { di_lattice3d_free((struct di_lattice3d *)b); }
 
 const struct di_model di_model_lattice3d = {
-  .name = "lattice-sphere",
+  .name = "lattice",
+  .body = "sphere",           /* --model lattice --body sphere (di_model_lookup matches name and body) */
+  .params = di_lattice3d_param_table,
+  .params_size = sizeof(struct di_lattice3d_params),
+  .params_offset = offsetof(struct di_body_params, any),
+  .create = di_lattice3d_create_hook,
+  .estimate = di_lattice3d_estimate_hook,
+  .defects_key = "inverted_tets",
   .doc = "model A in 3D: fcc lattice sphere, NN + NNN (k2 = k1/4, isotropic) central springs",
   .size_name = "points",
   .size_key = "n_points",

@@ -21,6 +21,7 @@
  * below exp(-CUT) of the axis point's).  Internal units R = M = c = 1. */
 #include "diskimpact/sphere.h"
 #include "diskimpact/model.h"
+#include "diskimpact/body.h"
 #include "diskimpact/integrate.h"
 
 #include <gsl/gsl_integration.h>
@@ -343,7 +344,13 @@ static int sm_scheme_check(const struct di_scheme *sc, struct di_error *err)
 }
 
 const struct di_model di_model_modal_sphere = {
-  .name = "modal-sphere",
+  .name = "modal",
+  .body = "sphere",           /* --model modal --body sphere (di_model_lookup matches name and body) */
+  .params = di_sphere_modal_param_table,
+  .params_size = sizeof(struct di_sphere_modal_params),
+  .params_offset = offsetof(struct di_body_params, any),
+  .create = di_sphere_modal_create_hook,
+  .estimate = di_sphere_modal_estimate_hook,
   .doc = "model B in 3D: continuum sphere in its m = 0 spheroidal modes (axisymmetric normal impact)",
   .size_name = "modes",
   .size_key = "n_modes",
