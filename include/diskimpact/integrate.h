@@ -38,6 +38,10 @@ extern const struct di_scheme di_schemes[];
 const struct di_scheme *di_scheme_find(const char *name);
 /* "rk4|sym4|..." list of names for messages. */
 const char *di_scheme_names(void);
+/* For models whose H0 is not purely kinetic (it holds mode springs: the modal disk and
+ * sphere): DI_EINVAL naming the scheme when it assumes H0 = p^2/2m (rkn4), else 0.
+ * `what` names the model in the message, e.g. "model B". */
+int di_scheme_check_nonkinetic_h0(const struct di_scheme *sc, const char *what, struct di_error *err);
 
 /* Workspace for RK4 (5 n doubles); NULL-safe free. */
 struct di_stepper {

@@ -82,6 +82,15 @@ const char *di_scheme_names(void)
   return scheme_names;
 }
 
+int di_scheme_check_nonkinetic_h0(const struct di_scheme *sc, const char *what, struct di_error *err)
+{
+  /* rkn4 (McLachlan SB3A) is order 4 only when H0 = p^2/2m is a pure drift */
+  if (strcmp(sc->name, "rkn4") == 0)
+    return DI_FAIL(err, DI_EINVAL, "integrator rkn4 is valid only for model A (lattice): it assumes H0 = p^2/2m, "
+                   "and %s's H0 holds the mode springs; use sym4, bm4, verlet or rk4", what);
+  return DI_OK;
+}
+
 int di_stepper_init(struct di_stepper *st, const struct di_scheme *sc,
                     const struct di_body *b, struct di_error *err)
 {

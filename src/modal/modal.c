@@ -606,10 +606,7 @@ static int mod_size(const struct di_body *b) { return (int)b->n - 1; }
 /* rkn4 assumes H0 = p^2/2m (pure drift); model B's H0 holds the mode springs. */
 static int mod_scheme_check(const struct di_scheme *sc, struct di_error *err)
 {
-  if (strcmp(sc->name, "rkn4") == 0)
-    return DI_FAIL(err, DI_EINVAL, "integrator rkn4 is valid only for model A (lattice): it assumes H0 = p^2/2m, "
-                   "and model B's H0 holds the mode springs; for model B use sym4, bm4, verlet or rk4");
-  return DI_OK;
+  return di_scheme_check_nonkinetic_h0(sc, "model B", err);
 }
 
 #include "params.h"   /* DI_MODAL_DESCRIPTOR_PARAMS */

@@ -337,10 +337,7 @@ static int sm_size(const struct di_body *b) { return (int)b->n - 1; }
 /* rkn4 assumes H0 = p^2/2m (pure drift); this H0 holds the mode springs (as in 2D). */
 static int sm_scheme_check(const struct di_scheme *sc, struct di_error *err)
 {
-  if (strcmp(sc->name, "rkn4") == 0)
-    return DI_FAIL(err, DI_EINVAL, "integrator rkn4 is valid only for model A (lattice): it assumes H0 = p^2/2m, "
-                   "and the modal sphere's H0 holds the mode springs; use sym4, bm4, verlet or rk4");
-  return DI_OK;
+  return di_scheme_check_nonkinetic_h0(sc, "the modal sphere", err);
 }
 
 const struct di_model di_model_modal_sphere = {
