@@ -14,8 +14,8 @@ load plotdir.'/terminal.gp'
 set logscale x
 set xlabel 'v_i / c'
 set ylabel 'contact time {/Symbol t} c / R'
-set key top right maxrows 4 width -2
-set offsets 0, 0, graph 0.55, 0   # headroom for the key
+set key top right maxrows 5 width -2
+set offsets 0, 0, graph 0.75, 0   # headroom for the key (5 rows: the radii in one column, the curves in the other)
 set title 'Fig. 5: contact time, model A'
 f_paper(v) = 3.21758 * sqrt(log(4.0 / v))
 f_law(v) = pi * sqrt(log(4.0 / v))
