@@ -51,9 +51,10 @@ static void refuse_foreign(struct cli *c, const struct di_model *m)
         same |= di_param_find(di_models[j]->params, d->name) && strcmp(di_models[j]->body, m->body) == 0;
       for (int j = 0; di_models[j]; j++) {
         if (!di_param_find(di_models[j]->params, d->name) || (same && strcmp(di_models[j]->body, m->body) != 0)) continue;
-        /* a disk model is named alone (as before bodies); another shape adds its --body */
+        /* a disk model is named alone (as before bodies) when the run is a disk too;
+         * otherwise the owner's --body is named */
         char who[96];
-        if (strcmp(di_models[j]->body, di_models[0]->body) == 0) snprintf(who, sizeof who, "--model %s", di_models[j]->name);
+        if (strcmp(di_models[j]->body, di_models[0]->body) == 0 && strcmp(m->body, di_models[0]->body) == 0) snprintf(who, sizeof who, "--model %s", di_models[j]->name);
         else snprintf(who, sizeof who, "--model %s --body %s", di_models[j]->name, di_models[j]->body);
         if (!strstr(owners, who))
           snprintf(owners + strlen(owners), sizeof owners - strlen(owners), "%s%s", *owners ? " or " : "", who);
