@@ -370,7 +370,7 @@ static int roots_between(struct di_sphere_table *t, int *cap, gsl_root_fsolver *
 /* Sort by (family, l, omega), number n within (family, l), record the smallest gap. */
 static void finish_table(struct di_sphere_table *t)
 {
-  qsort(t->mode, (size_t)t->count, sizeof *t->mode, mode_cmp);
+  if (t->count > 0) qsort(t->mode, (size_t)t->count, sizeof *t->mode, mode_cmp);   /* mode is NULL when empty */
   t->min_gap = INFINITY;
   for (int i = 0; i < t->count; i++) {
     struct di_sphere_mode *m = &t->mode[i];
