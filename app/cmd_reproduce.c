@@ -37,12 +37,14 @@ extern char **environ;
 enum { EXIT_NOPLOT = 8 };
 
 static const struct cli_opt repro_opts[] = {
-  { "quick", NULL, "coarse grids, fewer orientations, sym4 (under 3 minutes on 2 cores)" },
+  { "quick", NULL, "coarse grids, fewer orientations (under 3 minutes on 2 cores)" },
   { "out", "DIR", "output directory (default out/reproduce; created)" },
   { "only", "LIST", "comma list of figures, e.g. fig2,fig5 (default: all)" },
   { "threads", "K", "OpenMP threads for the sweeps (default: all cores)" },
   { "plots", "DIR", "directory of the gnuplot scripts figNN.gp (default: the source tree's plots/, else the installed share/diskimpact/plots)" },
   { "format", "png|svg|pdf", "figure format (gnuplot pngcairo, svg, pdfcairo; default png), sized for one journal column" },
+  { "integrator-a", "NAME", "model A's integrator in Figs. 2, 5, 8, 9, 11: rkn4 (default), sym4 (the older protocol, bitwise), bm4, verlet or rk4" },
+  { "dt-a", "X", "its time step in sqrt(m/kappa) (default 0.02 for rkn4, else the scheme's: sym4 0.005, rk4 0.0016)" },
   { "quiet", NULL, "no progress on stderr (default: a live line on a terminal, a line per tenth or 10 s otherwise)" },
   { NULL, NULL, NULL },
 };
@@ -163,6 +165,17 @@ int cmd_reproduce(int argc, char **argv)
     cli_bad(&c, "--format: '%s' is not accepted; expected png, svg or pdf", ctx.format);
   const char *only = cli_str(&c, "only", NULL);
   ctx.only = only;
+  {   /* model A's integrator of the paper's figures (docs/reproduce.md "Model A's integrator") */
+    const char *ia = cli_str(&c, "integrator-a", "rkn4");
+    ctx.schemeA = di_scheme_find(ia);
+    if (!ctx.schemeA) {
+      cli_bad(&c, "--integrator-a: '%s' is not accepted; expected %s", ia, di_scheme_names());
+      ctx.schemeA = di_scheme_find("rkn4");
+    }
+    const double dt_def = strcmp(ctx.schemeA->name, "rkn4") == 0 ? 0.02
+                          : di_model_dt_default(di_model_find("lattice"), ctx.schemeA);
+    ctx.dtA = cli_num(&c, "dt-a", dt_def, 0.0, 0, 0.1, "a positive time step in sqrt(m/kappa), at most 0.1");
+  }
   const char *plots = cli_str(&c, "plots", plots_default());
   int nfig = 0;
   if (only) {

@@ -1,4 +1,4 @@
-/* Fig. 11(a): plastic deformation of model A (1459 points, a0 = 100/d0, theta = 0, sym4) after an
+/* Fig. 11(a): plastic deformation of model A (1459 points, a0 = 100/d0, theta = 0, rc->schemeA) after an
  * impact at v = 0.22c, T = 0.03 m c^2 (sample 0 of seed 1): the final positions (COM frame, the
  * rigid rotation removed by di_lattice_residual) over the initial circle; flipped triangles
  * (Fig. 11(b)) and the residual rim deformation; the same impact at T = 0 is the elastic
@@ -42,12 +42,12 @@ static void finish(void *ctx, const struct di_body *b, const struct di_state *s)
   di_lattice_unrotate(L, s->q, f->res.rot, NULL, NULL, f->x, f->y);
 }
 
-static int one(const struct di_body *b, double v, double T, struct fin11 *f, struct di_impact_result *res, struct di_error *err)
+static int one(const struct repro_ctx *rc, const struct di_body *b, double v, double T, struct fin11 *f, struct di_impact_result *res,
+               struct di_error *err)
 {
   struct di_impact_opts o;
   di_impact_opts_default(&o);
-  o.scheme = di_scheme_find("sym4");
-  o.dt = o.scheme->dt_default;
+  repro_impact_a(rc, &o);   /* model A's integrator of the figures */
   o.v = v * di_body_units(b).speed;
   o.temperature = T;
   o.seed = 1;
@@ -89,8 +89,10 @@ int fig11_run(struct repro_ctx *rc, const struct repro_figure *f, struct di_erro
   const double Rd = b->radius;
   repro_progress(rc, 0, total);
   /* elastic floor: T = 0 at 0.1c, below every orientation's first flip (docs/thermal.md §3) */
-  if ((r = one(b, F11_V, F11_T, &fT, &rT, err)) || (r = one(b, F11_V, 0.0, &f0, &r0, err)) || (r = one(b, F11_VEL, 0.0, &fe, &re, err))) goto out;
-  repro_spec(rc, &s, &bp, "sym4", 0.0);
+  if ((r = one(rc, b, F11_V, F11_T, &fT, &rT, err)) || (r = one(rc, b, F11_V, 0.0, &f0, &r0, err)) ||
+      (r = one(rc, b, F11_VEL, 0.0, &fe, &re, err)))
+    goto out;
+  repro_spec_a(rc, &s, &bp);
   s.impact.temperature = F11_T;
   const double theta0 = 0.0;
   s.theta = &theta0;
@@ -126,8 +128,9 @@ int fig11_run(struct repro_ctx *rc, const struct repro_figure *f, struct di_erro
   /* ---- CSV: final positions; the initial circle is x^2 + y^2 = 1 (R units) ---- */
   if ((r = repro_csv_open(rc, f, &fo, "id,rim,x0,y0,x,y,x_T0,y_T0", err))) goto out;
   FILE *fp = fo.fp;
-  di_tprintf(fp, "# model A: lattice, radius 20 d0 (%d points), a0 100 /d0, wall all, theta 0, sym4, dt %.17g sqrt(m/kappa); v %.17g c; "
-              "T %.17g m c^2 (sample 0 of seed 1, COM drift removed); reference: same impact at T 0\n", N, s.impact.dt, F11_V, F11_T);
+  di_tprintf(fp, "# model A: lattice, radius 20 d0 (%d points), a0 100 /d0, wall all, theta 0, %s, dt %.17g sqrt(m/kappa); v %.17g c; "
+              "T %.17g m c^2 (sample 0 of seed 1, COM drift removed); reference: same impact at T 0\n", N, rc->schemeA->name, s.impact.dt,
+              F11_V, F11_T);
   di_tprintf(fp, "# final state: where the impact ends (impact.h: COM receding, wall energy <= 1e-12 KE); positions relative to the final COM, "
               "rigid rotation removed (2D Kabsch, di_lattice_residual); lengths in R; initial circle: centre (0, 0), radius 1\n");
   di_tprintf(fp, "# T %g: e %.17g, flipped %d (max during %d), rim radial rms %.17g max %.17g d0, circle-fit rms %.17g (rest %.17g) d0, "
@@ -163,11 +166,11 @@ int fig11_run(struct repro_ctx *rc, const struct repro_figure *f, struct di_erro
              "circle, asymmetric because of the initial velocities); lattice triangles flip into an energetically equivalent "
              "configuration that is not released (Fig. 11(b)); above v_cr \"COR decreases more rapidly like e ~ v_i^-1.2 than ... "
              "e ~ v_i^-1/3\" of the dimensional plastic theory.\n\n");
-  di_tprintf(R, "**Ours** (%s): 1459 points, a0 = 100/d0, theta = 0, sym4, sample 0 of seed 1; final state where the impact ends "
+  di_tprintf(R, "**Ours** (%s): 1459 points, a0 = 100/d0, theta = 0, %s dt %g, sample 0 of seed 1; final state where the impact ends "
              "(COM receding, wall energy <= 1e-12 KE), COM frame, rigid rotation removed; references: the same impact at T = 0, and an "
              "elastic floor (T = 0, v = 0.1c: below every orientation's first flip; the residual of a vibrating body is never 0). Bond "
              "strained: |l - d0| > %g d0. Files: `%s.csv` (positions), `%s_alpha.csv` (e(v) at T = 0.03).\n\n",
-          rc->quick ? "quick" : "full", F11_BOND_TOL, f->stem, f->stem);
+          rc->quick ? "quick" : "full", rc->schemeA->name, rc->dtA, F11_BOND_TOL, f->stem, f->stem);
   di_tprintf(R, "| impact | e | flipped triangles | rim radial residual rms / max (d0) | circle-fit rms (d0; rest %.3f) | bonds strained |\n"
              "|---|---|---|---|---|---|\n", fT.res.circle_rms0);
   di_tprintf(R, "| v = 0.22c, T = 0.03 | %.4f | **%d** | %.2f / %.2f (%.3f R) | %.2f | %d |\n", rT.e, fT.res.flipped, fT.res.rim_rms,

@@ -94,10 +94,10 @@ static int continuum_check(struct repro_ctx *rc, const struct f2_cont *C, FILE *
     xa[i] = 1.0 / C->bp[F2_NB + i].lattice.radius;
   }
   if ((r = di_linfit(xa, ya, NULL, 3, &fa, err))) return r;
-  di_tprintf(R, " Model A (sym4, theta = 2.5°, a0 = 500/R): e = %.5f, %.5f, %.5f for R = 20, 40, 60 d0, extrapolated linearly in d0/R: "
+  di_tprintf(R, " Model A (%s dt %g, theta = 2.5°, a0 = 500/R): e = %.5f, %.5f, %.5f for R = 20, 40, 60 d0, extrapolated linearly in d0/R: "
              "e_A(R -> inf) = **%.4f ± %.1e**. The lattice discreteness accounts for %.4f of the R = 20 difference e_A - e_B1189 at 0.1c; "
              "the continuum limits still differ by %.4f ± %.4f.\n",
-          ya[0], ya[1], ya[2], fa.c0, fa.c0_err, ya[0] - fa.c0, fa.c0 - fb.c0, hypot(fa.c0_err, fb.c0_err));
+          rc->schemeA->name, rc->dtA, ya[0], ya[1], ya[2], fa.c0, fa.c0_err, ya[0] - fa.c0, fa.c0 - fb.c0, hypot(fa.c0_err, fb.c0_err));
   return DI_OK;
 }
 
@@ -107,13 +107,14 @@ int fig2_run(struct repro_ctx *rc, const struct repro_figure *f, struct di_error
   const int nv = rc->quick ? (int)(sizeof v_quick / sizeof *v) : (int)(sizeof v_full / sizeof *v);
   const int *nn = rc->quick ? n_quick : n_full;
   const int nth = rc->quick ? (int)(sizeof n_quick / sizeof *n_quick) : (int)(sizeof n_full / sizeof *n_full);
-  /* sym4 in both modes: on the full mode's speeds (n = 1..3) it agrees with the paper's RK4 to
-   * |de| <= 4.9e-11 on every impact without flipped triangles, 4.4x cheaper (bench/README.md) */
-  const char *schemeA = "sym4";
+  /* model A: the figures' integrator (rc->schemeA, default rkn4 at dt 0.02; docs/reproduce.md
+   * "Model A's integrator": closer to the converged e than sym4 at 5e-3, which agreed with the
+   * paper's RK4 to |de| <= 4.9e-11 on every impact without flipped triangles) */
+  const char *schemeA = rc->schemeA->name;
   double theta[12];
   for (int i = 0; i < nth; i++) theta[i] = M_PI * nn[i] / 72.0;
-  const struct di_scheme *scA = di_scheme_find(schemeA), *scB = di_scheme_find("sym4");
-  const double dtA = scA->dt_default, dtB = scB->dt_default;
+  const struct di_scheme *scB = di_scheme_find("sym4");
+  const double dtA = rc->dtA, dtB = scB->dt_default;
 
   struct di_body_params bpA, bpB[2];
   memset(&bpA, 0, sizeof bpA);

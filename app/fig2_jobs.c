@@ -103,8 +103,11 @@ int f2_run_all(struct repro_ctx *rc, const struct f2_sweep *sw, int nsw, struct 
     if ((r = di_body_create(&c->bp[i], &P.cb[i], err))) break;
     struct di_impact_opts *o = &P.co[i];
     di_impact_opts_default(o);
-    o->scheme = di_scheme_find("sym4");
-    o->dt = di_model_dt_default(c->bp[i].model, o->scheme);
+    if (i < F2_NB) {   /* model B: sym4 at its default step; model A: the figures' integrator */
+      o->scheme = di_scheme_find("sym4");
+      o->dt = di_model_dt_default(c->bp[i].model, o->scheme);
+    } else
+      repro_impact_a(rc, o);
     o->v = c->v * di_body_units(P.cb[i]).speed;
     c->size[i] = di_body_size(P.cb[i]);
     for (int m = 0; m < nsw && reuse_m[i] < 0; m++)

@@ -158,7 +158,7 @@ static int f5_run(struct repro_ctx *rc, const double *radii, int nr, const doubl
   for (int j = 0; j < nr; j++) {
     struct di_body_params bp = { .model = di_model_find("lattice"),
                                  .lattice = { .radius = radii[j], .a0 = a0, .wall = DI_WALL_ALL, .disorder_seed = 1 } };
-    repro_spec(rc, &P->s[j], &bp, "sym4", dt);
+    repro_spec(rc, &P->s[j], &bp, rc->schemeA->name, dt);
     di_body_params_set_theta(&P->s[j].body, theta);
     if ((r = di_body_create(&P->s[j].body, &P->b[j], err))) goto out;
     npts[j] = di_body_size(P->b[j]);
@@ -199,8 +199,7 @@ int fig5_run(struct repro_ctx *rc, const struct repro_figure *f, struct di_error
   const double *radii = rc->quick ? r_quick : r_full, *v = rc->quick ? v_quick : v_full;
   const int nr = rc->quick ? 3 : 5, nv = rc->quick ? 3 : 6;
   const double a0 = 100.0, theta = M_PI / 72.0, thr_alt = 1e-3;
-  const struct di_scheme *sc = di_scheme_find("sym4");
-  const double dt = sc->dt_default;
+  const double dt = rc->dtA;   /* model A's integrator of the figures (rc->schemeA) */
   int r = 0;
   struct di_outfile fo = { 0 };
   double *tau = calloc((size_t)(nr + 1) * nv, sizeof *tau), *ee = calloc((size_t)(nr + 1) * nv, sizeof *ee);
@@ -239,8 +238,8 @@ int fig5_run(struct repro_ctx *rc, const struct repro_figure *f, struct di_error
   FILE *fp = fo.fp;
   di_tprintf(fp, "# model A: lattice, radii");
   for (int j = 0; j < nr; j++) di_tprintf(fp, " %g", radii[j]);
-  di_tprintf(fp, " d0, a0 %.17g /d0, wall all, theta %.17g deg, integrator sym4, dt %.17g sqrt(m/kappa), T 0, seed 1\n", a0,
-          di_theta_deg(theta), dt);
+  di_tprintf(fp, " d0, a0 %.17g /d0, wall all, theta %.17g deg, integrator %s, dt %.17g sqrt(m/kappa), T 0, seed 1\n", a0,
+          di_theta_deg(theta), rc->schemeA->name, dt);
   di_tprintf(fp, "# contact time = span of wall force above threshold x peak (threshold column); R = 20 rerun with %g; "
               "tau_qs_exact = eq. (2d-quasi) with the contact law of an impact (docs/theory.md 1.1), A = 0, from h = 0 to h = 0; tau_qs_thr = same with the threshold rule\n", thr_alt);
   di_tprintf(fp, "# units: v in c, tau in R/c; tau_law = pi sqrt(ln(4c/v)), tau_paper = 3.21758 sqrt(ln(4c/v))\n");
@@ -259,7 +258,7 @@ int fig5_run(struct repro_ctx *rc, const struct repro_figure *f, struct di_error
   di_tprintf(R, "\n## Fig. 5 — contact time against impact speed (model A, several radii)\n\n");
   di_tprintf(R, "**Paper:** the quasi-static contact time tau = (pi R/c) sqrt(ln(4c/v_i)) is confirmed by model A for R = 40, 60, 70, "
              "80 d0; the fit gives tau c/R = 3.21758 sqrt(ln(4c/v_i)) ~ pi sqrt(ln(4c/v_i)).\n\n");
-  di_tprintf(R, "**Ours** (%s): a0 = %g/d0, theta = 2.5°, sym4 dt %g, v/c =", rc->quick ? "quick" : "full", a0, dt);
+  di_tprintf(R, "**Ours** (%s): a0 = %g/d0, theta = 2.5°, %s dt %g, v/c =", rc->quick ? "quick" : "full", a0, rc->schemeA->name, dt);
   for (int i = 0; i < nv; i++) di_tprintf(R, " %g", v[i]);
   di_tprintf(R, ". Contact time = span of wall force above 1%% of its peak (docs/models.md §1). Fit tau c/R = b sqrt(ln(4c/v)) by gsl_fit_mul, "
              "error = sqrt(cov11) from the scatter.\n\n| R (d0) | points | b ± err | (b - 3.21758)/err | b / pi |\n|---|---|---|---|---|\n");

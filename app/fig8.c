@@ -46,7 +46,7 @@ int fig8_run(struct repro_ctx *rc, const struct repro_figure *f, struct di_error
   }
   if ((r = repro_csv_open(rc, f, &fo, "T,v_cr,x,v,n,n_failed,e_mean,e_std,e_sem,e0,p_flip,flips_mean", err))) return r;
   FILE *fp = fo.fp;
-  f89_csv_params(fp, E);
+  f89_csv_params(rc, fp, E);
   di_tprintf(fp, "# scan: e at v = x v_cr(edrop) for every T; e0 = T = 0 value at the same v; log-log axes in the plot\n");
   for (int i = 0; i < E->nT; i++)
     for (int k = 0; k < E->nx && E->res[DI_CRIT_EDROP][i].bracketed; k++) {
@@ -94,9 +94,9 @@ int fig8_run(struct repro_ctx *rc, const struct repro_figure *f, struct di_error
   di_tprintf(R, "\n## Fig. 8 — e against v/v_cr for T/T0 = 0.02..0.05 (model A)\n\n");
   di_tprintf(R, "**Paper:** \"COR can be on a universal curve when the impact velocity is scaled by the critical velocity above which the "
              "COR decreases abruptly\" (log-log axes, 10 samples, error bars of the same order at every T).\n\n");
-  di_tprintf(R, "**Ours** (%s): model A, R = %g d0 (%d points%s), a0 = 100/d0, theta = 0, sym4, %d samples per point, T/T0 =",
+  di_tprintf(R, "**Ours** (%s): model A, R = %g d0 (%d points%s), a0 = 100/d0, theta = 0, %s dt %g, %d samples per point, T/T0 =",
           rc->quick ? "quick" : "full", E->radius, E->npoints, rc->quick ? "; quick mode uses the smaller disk, the paper's is R = 20 d0, 1459 points" : "",
-          E->samples);
+          rc->schemeA->name, rc->dtA, E->samples);
   for (int i = 0; i < E->nT; i++) di_tprintf(R, " %g", E->T[i]);
   di_tprintf(R, ". v_cr = %s, bisected to %g c (search %.0f s, scan %.0f s, summed over the parallel jobs). Scan x = v/v_cr =", f89_crit_def(DI_CRIT_EDROP), E->tol,
           E->t_search[DI_CRIT_EDROP], E->t_scan);

@@ -1,5 +1,5 @@
 /* Figs. 8 and 9: the critical velocity v_cr(T) of model A (1459 points, a0 = 100/d0, theta = 0,
- * sym4, 10 thermal samples, seed 1) by bracket + bisection (diskimpact/critical.h).
+ * model A's integrator of the figures (rc->schemeA), 10 thermal samples, seed 1) by bracket + bisection (diskimpact/critical.h).
  * Operational definitions, both computed:
  *  - "edrop" (primary: the paper's "critical velocity above which the COR decreases abruptly",
  *    Fig. 8): the lowest v at which <e(T)> < e0(v) - 3 sem, e0 the T = 0 value;
@@ -32,8 +32,7 @@ static void spec_of(struct repro_ctx *rc, const struct f89 *E, struct di_critica
   cs->ens.body.model = di_model_find("lattice");
   cs->ens.body.lattice = (struct di_lattice_params){ .radius = E->radius, .a0 = 100.0, .wall = DI_WALL_ALL, .disorder_seed = 1 };
   di_impact_opts_default(&cs->ens.impact);
-  cs->ens.impact.scheme = di_scheme_find("sym4");
-  cs->ens.impact.dt = cs->ens.impact.scheme->dt_default;
+  repro_impact_a(rc, &cs->ens.impact);   /* model A's integrator of the figures */
   cs->ens.impact.seed = 1;
   cs->ens.theta = theta;
   cs->ens.ntheta = 1;
@@ -262,10 +261,10 @@ const char *f89_crit_def(int crit)
                                : "lowest v at which >= 1/2 of the samples end with >= 1 flipped triangle, \"flips\"";
 }
 
-void f89_csv_params(FILE *fp, const struct f89 *E)
+void f89_csv_params(const struct repro_ctx *rc, FILE *fp, const struct f89 *E)
 {
-  di_tprintf(fp, "# model A: lattice, radius %.17g d0 (%d points), a0 100 /d0, wall all, theta 0, sym4, dt 0.005 sqrt(m/kappa), seed 1, "
-              "%d samples per T (stream (1, k)), COM drift removed\n", E->radius, E->npoints, E->samples);
+  di_tprintf(fp, "# model A: lattice, radius %.17g d0 (%d points), a0 100 /d0, wall all, theta 0, %s, dt %.17g sqrt(m/kappa), seed 1, "
+              "%d samples per T (stream (1, k)), COM drift removed\n", E->radius, E->npoints, rc->schemeA->name, rc->dtA, E->samples);
   di_tprintf(fp, "# v_cr search: bracket 0.05,%.17g c expanded within 0.02,1 c, bisection to %.17g c, v_cr = midpoint; common random numbers\n",
           E->bracket_hi, E->tol);
   di_tprintf(fp, "# v_cr search start (critical_search.h): the grid cell of that bisection of width <= %.17g c around a guess, "

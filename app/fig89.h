@@ -33,6 +33,6 @@ int f89_ensure(struct repro_ctx *rc, struct f89 *E, int crit, int scan, struct d
 const char *f89_crit_def(int crit);
 /* imp_search, imp_scan, imp_ref from the memo after the pool (c: the speed unit in internal units). */
 void f89_count_impacts(struct f89 *E, double c);
-void f89_csv_params(FILE *fp, const struct f89 *E);
+void f89_csv_params(const struct repro_ctx *rc, FILE *fp, const struct f89 *E);
 
 #endif

@@ -42,7 +42,7 @@ int fig9_run(struct repro_ctx *rc, const struct repro_figure *f, struct di_error
   struct di_outfile fo = { 0 };
   if ((r = repro_csv_open(rc, f, &fo, "T,vcr_edrop,lo_edrop,hi_edrop,evals_edrop,vcr_flips,lo_flips,hi_flips,evals_flips,fit_edrop,fit_flips", err))) return r;
   FILE *fp = fo.fp;
-  f89_csv_params(fp, E);
+  f89_csv_params(rc, fp, E);
   for (int c = 1; c >= 0; c--)
     di_tprintf(fp, "# fit %s: v_cr/c = a T/T0 + b (gsl_fit_linear, unweighted, errors from the scatter): a %.17g +- %.17g, b %.17g +- %.17g, "
                 "cov %.17g, rms residual %.17g c, n %d\n", c == DI_CRIT_EDROP ? "edrop" : "flips", a[c], sa[c], b[c], sb[c], cab[c], chi[c], n[c]);

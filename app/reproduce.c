@@ -118,3 +118,14 @@ void repro_spec(struct repro_ctx *rc, struct di_sweep_spec *s, const struct di_b
   s->samples = 1;
   s->threads = rc->threads;
 }
+
+void repro_spec_a(struct repro_ctx *rc, struct di_sweep_spec *s, const struct di_body_params *bp)
+{
+  repro_spec(rc, s, bp, rc->schemeA->name, rc->dtA);
+}
+
+void repro_impact_a(const struct repro_ctx *rc, struct di_impact_opts *o)
+{
+  o->scheme = rc->schemeA;
+  o->dt = rc->dtA;
+}

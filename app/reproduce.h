@@ -10,7 +10,8 @@
  * table, and write plots/fig04.gp (gnuplot, reading the variables `in` and `out`).
  *
  * Contract of run():
- *  - compute, honouring rc->quick (coarse grids, sym4) and rc->threads;
+ *  - compute, honouring rc->quick (coarse grids), rc->threads and, for model A's impacts
+ *    in Figs. 2, 5, 8, 9 and 11, rc->schemeA and rc->dtA (repro_spec_a);
  *  - write DIR/<stem>.csv through repro_csv_open/di_outfile_commit (the column-name
  *    line and the provenance header — version, git hash, command, mode — are written
  *    by repro_csv_open; the figure adds every parameter and seed as '#' lines, then
@@ -34,7 +35,7 @@
 
 struct repro_ctx {
   const char *dir;      /* output directory */
-  int quick;            /* 1: --quick (coarse grids, fewer orientations, sym4) */
+  int quick;            /* 1: --quick (coarse grids, fewer orientations) */
   int threads;          /* OpenMP threads for sweeps; 0 = default */
   int argc;             /* full command line, for provenance */
   char **argv;
@@ -47,6 +48,11 @@ struct repro_ctx {
   char gp_vars[1024];   /* gnuplot assignments the figure passes to its script (repro_gp_var) */
   double t_fig0;        /* start of this figure (monotonic seconds) */
   const char *only;     /* the --only list, NULL = every figure (repro_selected) */
+  /* Model A's integrator in Figs. 2, 5, 8, 9 and 11 (--integrator-a, --dt-a): rkn4 at dt 0.02
+   * sqrt(m/kappa) by default, 2.4x cheaper than sym4 at 5e-3 and closer to the converged e
+   * (docs/reproduce.md "Model A's integrator"); `--integrator-a sym4` gives the older protocol's bits */
+  const struct di_scheme *schemeA;
+  double dtA;
 };
 
 struct repro_figure {
@@ -74,6 +80,10 @@ int repro_sweep(struct repro_ctx *rc, const struct di_sweep_spec *s, struct di_b
  * sets speeds, orientations, samples and temperature. */
 void repro_spec(struct repro_ctx *rc, struct di_sweep_spec *s, const struct di_body_params *bp, const char *scheme,
                 double dt);
+/* repro_spec with model A's integrator of the figures (rc->schemeA, rc->dtA). */
+void repro_spec_a(struct repro_ctx *rc, struct di_sweep_spec *s, const struct di_body_params *bp);
+/* The same for one impact's options (o already defaulted). */
+void repro_impact_a(const struct repro_ctx *rc, struct di_impact_opts *o);
 /* Append one gnuplot assignment (e.g. "Rs='20 40 60'", "fit_b=3.21") to the -e string of
  * this figure's script: what was computed (series, fit values) reaches the plot. */
 void repro_gp_var(struct repro_ctx *rc, const char *fmt, ...) __attribute__((format(printf, 2, 3)));

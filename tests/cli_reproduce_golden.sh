@@ -10,6 +10,11 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 DI_GOLDEN_KEEP="$tmp/q" bash "$SRC/tests/golden/make_golden.sh" "$BIN" "$tmp/g"
 pass=0 fail=0
+# the protocol of model A's figures is in their provenance lines (docs/reproduce.md "Model A's integrator")
+for f in fig02 fig05 fig08 fig11; do
+  if grep -q '^# model A: .*rkn4, dt 0.02 sqrt(m/kappa)' "$tmp/q/$f.csv"; then pass=$((pass + 1)); echo "PASS: $f.csv names rkn4, dt 0.02"
+  else fail=$((fail + 1)); echo "FAIL: $f.csv does not name model A's integrator rkn4, dt 0.02"; fi
+done
 # every figure CSV, with its '#' lines, read by numpy and pandas as they are (docs/tables.md)
 PY=
 for p in "${PYTHON:-}" python3 /usr/bin/python3; do
