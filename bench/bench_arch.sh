@@ -16,7 +16,7 @@ cpu() {   # cpu OUTFILE cmd... : run, print user+sys seconds
   /usr/bin/time -f "%U %S" -o "$T/time" "$@" > "$out" 2> "$T/err" || { cat "$T/err" >&2; exit 1; }
   awk '{ printf "%.3f\n", $1 + $2 }' "$T/time"
 }
-median() { sort -g | awk '{ a[NR] = $1 } END { print (NR % 2) ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2 }'; }
+. "$(dirname "${BASH_SOURCE[0]}")/lib.sh"   # median, before_after
 key() { python3 -c "import json,sys; print(json.load(open(sys.argv[1]))[sys.argv[2]])" "$1" "$2"; }
 for bin in A B; do : > "$T/stepA_$bin"; : > "$T/impB_$bin"; : > "$T/fig2_$bin"; done
 for r in $(seq "$REPS"); do

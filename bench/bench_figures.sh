@@ -9,13 +9,9 @@
 # SAME_ARGS=1: the base runs the new arguments too (a base that already has
 # the figure's current integrator).
 set -euo pipefail
-root=$(cd "$(dirname "$0")/.." && pwd)
-build=${1:-$root/build}
-new=$build/diskimpact
-base=${BASE:?set BASE to the older binary}
-reps=${REPS:-3}
 export OMP_NUM_THREADS=1
-median() { sort -g | awk '{a[NR] = $1} END {print (NR % 2) ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2}'; }
+. "$(dirname "${BASH_SOURCE[0]}")/lib.sh"   # median, before_after
+before_after "${1:-}"
 cpu() {  # command... -> CPU seconds
   if perf stat -x, -e task-clock true >/dev/null 2>&1; then
     perf stat -x, -e task-clock "$@" 2>&1 >/dev/null | awk -F, '$3 == "task-clock" {print $1 / 1000}'

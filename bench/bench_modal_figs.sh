@@ -6,14 +6,10 @@
 # time, steps, peak force, ...) are bitwise the same.
 #   BASE=/path/old/diskimpact REPS=3 bash bench/bench_modal_figs.sh [BUILD]
 set -euo pipefail
-root=$(cd "$(dirname "$0")/.." && pwd)
-build=${1:-$root/build}
-new=$build/diskimpact
-base=${BASE:?set BASE to the older binary}
-reps=${REPS:-3}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-median() { sort -g | awk '{a[NR] = $1} END {print (NR % 2) ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2}'; }
+. "$(dirname "${BASH_SOURCE[0]}")/lib.sh"   # median, before_after
+before_after "${1:-}"
 # name | what | sweep arguments
 cases=(
   "thermal-all|Figs. 6-7: 437 preset, T 1e-8, both parities (854 modes), 8 samples x 3 speeds|--model modal --temperature 1e-8 --samples 8 --v 0.002,0.01,0.05"

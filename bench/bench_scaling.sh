@@ -11,7 +11,7 @@ REPS=${REPS:-3}
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-median() { sort -g | awk '{ a[NR] = $1 } END { print (NR % 2) ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2 }'; }
+. "$(dirname "${BASH_SOURCE[0]}")/lib.sh"   # median, before_after
 A=(sweep --v 0.02:0.3:12 --radius 12 --orientations 4 --integrator sym4 --quiet)
 ntasks=48
 t() {  # t LABEL CMD...: median wall seconds

@@ -8,7 +8,7 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$root/build}
 bin=$build/diskimpact
 export OMP_NUM_THREADS=${OMP_NUM_THREADS:-2}
-median() { sort -g | awk '{ a[NR] = $1 } END { print (NR % 2) ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2 }'; }
+. "$(dirname "${BASH_SOURCE[0]}")/lib.sh"   # median, before_after
 json() { /usr/bin/env python3 -c "import json,sys; d=json.load(sys.stdin); print(d['$1'])"; }
 
 echo "== (a) force kernel, ns per bond (model A)"
