@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Model A's integrator in the paper's figures (docs/reproduce.md "Model A's integrator"):
+# Model A's integrator in the paper's figures (label heavy: Release suite only, like the other cli_reproduce tests) (docs/reproduce.md "Model A's integrator"):
 # reproduce integrates model A with rkn4 (McLachlan's SB3A) at dt = 0.02 sqrt(m/kappa) instead
 # of sym4 (Forest-Ruth) at 5e-3. Checked against an independent route, classical RK4 at
 # dt 6.4e-4 (the paper's step / 2.5; halving it moves e by 4e-14 and the contact time by
