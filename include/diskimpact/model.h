@@ -68,6 +68,11 @@ struct di_share {
   int nblk;
 };
 
+/* Doubles from a to the next cache-line (64-byte) boundary, 0 .. 7: element-wise loops run
+ * these first, so that their vectors on arrays of the same alignment (di_state_alloc's q, p, f)
+ * never straddle two lines. */
+static inline size_t di_to_line(const double *a) { return (size_t)((0u - (uintptr_t)a) & 63u) / sizeof(double); }
+
 /* Initial condition of one body: COM position (x, lowest rim point at y_gap),
  * velocity (vx, -v) and spin omega; today's normal impact is vx = omega = 0. */
 struct di_init {

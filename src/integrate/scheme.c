@@ -123,7 +123,9 @@ __attribute__((target_clones("avx512f", "avx2", "default"), optimize("fp-contrac
 #endif
 static void axpy(size_t n, double h, double *restrict y, const double *restrict x)
 {
-  for (size_t i = 0; i < n; i++) y[i] += h * x[i];
+  size_t i = 0;
+  for (const size_t head = di_to_line(y); i < n && i < head; i++) y[i] += h * x[i];   /* then whole lines of y */
+  for (; i < n; i++) y[i] += h * x[i];
 }
 
 /* p += h f on thread id's coordinates of nt: the model's share (model.h), else share

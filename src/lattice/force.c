@@ -357,7 +357,7 @@ static int slab_cut(const struct di_lattice *L, int t, int nt, int pass)
   if (t >= nt) return L->npoints;
   const double cut = di_team_cut(pass, t, nt);
   if (cut >= 0.0 && pass == DI_TEAM_SHARE) {   /* element-wise passes: any point, a multiple of 8 (whole lines
-                                                * of a 64-byte aligned block), no search for a row start, */
+                                                * of di_state_alloc's aligned x), no search for a row start, */
     const int p = (int)(L->npoints * cut) & ~7, p1 = slab_cut(L, 1, nt, DI_TEAM_FORCE);
     return p > p1 ? p : p1;   /* but never below thread 1's slab (thread 0's law may still write there) */
   }
@@ -667,7 +667,9 @@ __attribute__((target_clones("avx512f", "avx2", "default"), optimize("fp-contrac
 #endif
 static void drift(size_t n, double h, double *restrict q, const double *restrict p)
 {
-  for (size_t i = 0; i < n; i++) q[i] += h * p[i];
+  size_t i = 0;
+  for (const size_t head = di_to_line(q); i < n && i < head; i++) q[i] += h * p[i];   /* then whole lines of q */
+  for (; i < n; i++) q[i] += h * p[i];
 }
 
 /* The points thread id of nt kicks and drifts, x and y: its force slab's outside team steps (the
@@ -689,7 +691,13 @@ __attribute__((target_clones("avx512f", "avx2", "default"), optimize("fp-contrac
 #endif
 static void kick_drift(size_t n, double hk, const double *restrict f, double hd, double *restrict q, double *restrict p)
 {
-  for (size_t i = 0; i < n; i++) {
+  size_t i = 0;
+  for (const size_t head = di_to_line(q); i < n && i < head; i++) {   /* then whole lines of q */
+    const double pi = p[i] + hk * f[i];
+    p[i] = pi;
+    q[i] += hd * pi;
+  }
+  for (; i < n; i++) {
     const double pi = p[i] + hk * f[i];
     p[i] = pi;
     q[i] += hd * pi;
