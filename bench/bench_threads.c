@@ -7,7 +7,12 @@
  * with the measured split's share of thread 0 and the threads' busy times (barrier waits excluded).
  * usage: bench_threads [reps] [steps] [radius ...] (default radii 20 60 80; prints a table; CPU columns: process CPU time
  * per step, all threads; with OMP_WAIT_POLICY=passive waiting threads sleep, so 2 over 1
- * is the work the second thread adds) */
+ * is the work the second thread adds)
+ * Each repetition ends with a control (session 7): two independent disks of the same radius at
+ * once, one per OpenMP thread, each stepped serially on its own state (nothing shared); its time
+ * per step over the 1-thread column's is how much the two cores slow each other down at that
+ * moment (1.0 on free cores; this VM's vCPUs sometimes run each other at 0.6).  The '#' line
+ * gives it and the team step's speed-up in the repetitions whose control was below 1.1. */
 #include <omp.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -25,6 +30,44 @@ static double cpu_now(void)
   struct timespec ts;
   clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
   return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+/* Seconds per sym4 step of a disk like bench's on the calling thread, serial steps (inside a
+ * parallel region: no team), its own lattice and state (touched first by this thread). */
+static double serial_step_s(const struct di_lattice_params *par, int steps)
+{
+  struct di_lattice *L;
+  struct di_error err;
+  struct di_state s;
+  struct di_stepper st = { 0 };
+  if (di_lattice_create(par, &L, &err)) return -1.0;
+  const struct di_body *b = &L->body;
+  const int N = L->npoints;
+  if (di_state_alloc(&s, b, &err) || di_stepper_init(&st, di_scheme_find("sym4"), b, &err)) return -1.0;
+  for (int k = 0; k < N; k++) {
+    s.q[k] = L->x0[k];
+    s.q[N + k] = L->y0[k] + par->radius + 0.02;
+    s.p[k] = 0.0;
+    s.p[N + k] = -0.1;
+  }
+  for (int i = 0; i < 10; i++) di_step(&st, b, &s, 5e-3);
+  const double t0 = di_clock_seconds();
+  for (int i = 0; i < steps; i++) di_step(&st, b, &s, 5e-3);
+  const double t = (di_clock_seconds() - t0) / steps;
+  di_stepper_free(&st);
+  di_state_free(&s);
+  di_lattice_free(L);
+  return t;
+}
+
+/* The control: two independent disks at once, one per thread; the slower thread's seconds per step. */
+static double indep_step_s(const struct di_lattice_params *par, int steps)
+{
+  double t[2] = { 0.0, 0.0 };
+  omp_set_num_threads(2);
+#pragma omp parallel num_threads(2)
+  t[omp_get_thread_num() & 1] = serial_step_s(par, steps);
+  return t[0] > t[1] ? t[0] : t[1];
 }
 
 static int cmp(const void *a, const void *b)
@@ -70,7 +113,9 @@ int main(int argc, char **argv)
     double *te = malloc(sizeof(double) * reps), *spe = malloc(sizeof(double) * reps);
     double *fr0 = malloc(sizeof(double) * reps), *bz0 = malloc(sizeof(double) * reps), *bz1 = malloc(sizeof(double) * reps);
     double *fs0 = malloc(sizeof(double) * reps), *bs0 = malloc(sizeof(double) * reps), *bs1 = malloc(sizeof(double) * reps);
-    for (int r = 0; r < reps; r++)
+    double *ctl = malloc(sizeof(double) * reps), *spq = malloc(sizeof(double) * reps);
+    int nq = 0;
+    for (int r = 0; r < reps; r++) {
       for (int o = 0; o < 3; o++) {   /* 1 thread, 2 threads with the even split (nt 0, di_team_split_fix), the measured split */
         const int nt = o == 0 ? 1 : o == 1 ? 0 : 2;
         memcpy(s.q, q0, sizeof(double) * b->n);
@@ -114,6 +159,9 @@ int main(int argc, char **argv)
         t = (di_clock_seconds() - t0) / (3 * steps);
         if (nt == 1) f1[r] = t; else f2[r] = t;
       }
+      ctl[r] = indep_step_s(&par, steps) / t1[r];
+      if (ctl[r] < 1.1) spq[nq++] = sp[r];
+    }
     qsort(t1, reps, sizeof(double), cmp);
     qsort(t2, reps, sizeof(double), cmp);
     qsort(sp, reps, sizeof(double), cmp);
@@ -129,6 +177,8 @@ int main(int argc, char **argv)
     qsort(fs0, reps, sizeof(double), cmp);
     qsort(bs0, reps, sizeof(double), cmp);
     qsort(bs1, reps, sizeof(double), cmp);
+    qsort(ctl, reps, sizeof(double), cmp);
+    qsort(spq, nq, sizeof(double), cmp);
     printf("%g,%d,%.2f,%.2f,%.3f,%.3f,%.2f,%.2f,%.3f,%.2f,%.2f,%.3f\n", radii[ir], N, 1e6 * t1[reps / 2], 1e6 * t2[reps / 2], sp[reps / 2],
            t1[reps / 2] / t2[reps / 2], 1e6 * f1[reps / 2], 1e6 * f2[reps / 2], f1[reps / 2] / f2[reps / 2], 1e6 * c1[reps / 2],
            1e6 * c2[reps / 2], c2[reps / 2] / c1[reps / 2]);
@@ -138,6 +188,11 @@ int main(int argc, char **argv)
              "busy %.2f / %.2f us (medians)\n",
              radii[ir], 1e6 * te[reps / 2], spe[reps / 2], fr0[reps / 2], 1e6 * bz0[reps / 2], 1e6 * bz1[reps / 2],
              fs0[reps / 2], 1e6 * bs0[reps / 2], 1e6 * bs1[reps / 2]);
+    printf("#   R = %g: control, two independent disks at once: %.3f (%.3f-%.3f) x the 1-thread time per step; team "
+           "speed-up in the %d of %d repetitions with control < 1.1: %s",
+           radii[ir], ctl[reps / 2], ctl[0], ctl[reps - 1], nq, reps, nq ? "" : "none\n");
+    if (nq) printf("median %.3f (%.3f-%.3f)\n", spq[nq / 2], spq[0], spq[nq - 1]);
+    free(ctl); free(spq);
     free(te); free(spe); free(fr0); free(bz0); free(bz1); free(fs0); free(bs0); free(bs1);
     free(t1); free(t2); free(sp); free(f1); free(f2); free(c1); free(c2); free(q0);
     di_stepper_free(&st);
