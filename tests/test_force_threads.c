@@ -178,7 +178,9 @@ static void check_steps(double disorder)
         snprintf(what, sizeof what, "team step, %s%s%s, disorder %g, %d threads, %s split (thread 0 holds %.3f): q, p, f bitwise "
                  "the serial steps'", schemes[sci], orients[orient], L->body.g != 0.0 ? ", field g = 2e-3" : "", disorder, nt,
                  split ? "uneven" : "measured", frac[0]);
-        test_true(memcmp(s1.q, s2.q, sizeof(double) * 3 * (b->n + DI_PAD)) == 0 && s1.f_valid == s2.f_valid, what);
+        const size_t nb = sizeof(double) * b->n;   /* q, p, f: each its own run of cache lines (di_state_alloc) */
+        test_true(memcmp(s1.q, s2.q, nb) == 0 && memcmp(s1.p, s2.p, nb) == 0 && memcmp(s1.f, s2.f, nb) == 0 &&
+                  s1.f_valid == s2.f_valid, what);
         test_true(s1.force_evals == s2.force_evals, "  ... the same number of force evaluations");
         test_true(memcmp(&w1, &w2, sizeof w1) == 0 && memcmp(&y1, &y2, sizeof y1) == 0,
                   "  ... wall energy, force, lowest point and COM height bitwise");
