@@ -17,9 +17,9 @@
 
 /* compiled as the library's (force.c): AVX-512, AVX2 or generic clone picked at run time */
 #if defined(__GNUC__) && !defined(__clang__) && (defined(__x86_64__) || defined(__i386__))
-__attribute__((target_clones("avx512f", "avx2", "default")))
+__attribute__((target_clones("avx512f", "avx2", "default"), optimize("fp-contract=off")))
 #endif
-__attribute__((noinline, optimize("fp-contract=off"))) static void kick_drift(size_t n, double hk, const double *restrict f,
+__attribute__((noinline)) static void kick_drift(size_t n, double hk, const double *restrict f,
                                                                           double hd, double *restrict q, double *restrict p)
 {
   for (size_t i = 0; i < n; i++) {
