@@ -30,6 +30,7 @@
 struct run_opts {
   double vn, vt, omega, dt;
   double kappa_w, mass_w, spacing, x_shift;   /* wall; kappa_w = 0: frozen (infinitely stiff); x_shift: the disk's offset */
+  double thickness;                           /* wall thickness, d0; 0: the default 2 R */
   const char *scheme;                         /* NULL: verlet */
 };
 
@@ -55,6 +56,7 @@ static struct run_out run(const struct di_lattice *L, const struct run_opts *o)
   sp.lw.spacing = o->spacing;
   sp.lw.kappa = o->kappa_w > 0 ? o->kappa_w : 1.0;
   sp.lw.mass = o->mass_w;
+  if (o->thickness > 0) sp.lw.thickness = o->thickness;
   sp.frozen = o->kappa_w <= 0.0;
   sp.widen = 1;
   sp.surface_depth = 2.2 + 0.5;   /* rc + 0.5 */
@@ -246,7 +248,13 @@ static void test_dense(const struct di_lattice *L, double e_frozen1)
   double ed[2] = { e_frozen1, 0 };   /* d = 1: the frozen run above */
   const double dd[2] = { 1.0, 0.25 };
   for (int i = 1; i < 2; i++) {
-    struct run_opts f = { .vn = 0.1, .dt = 0.01 * dd[i], .kappa_w = 0, .mass_w = dd[i] * dd[i], .spacing = dd[i] };
+    /* A frozen wall's points below the pair law's reach (rc = 2.2 d0; the surface set is the top
+     * 2.7 d0) never act on the disk: a 4 d0 slab (3620 points) gives the default 2 R = 12 d0 slab's
+     * (10668 points) run exactly (e_n 0.872742994418, vt_out, omega_out, |dE|max, steps: all printed
+     * digits equal; `test_pairs_impact 0 0.25` is the default slab). The bulk's spring energy, forces
+     * and defect count, evaluated every step, made that one run 95% of this test's time (105 s CPU). */
+    struct run_opts f = { .vn = 0.1, .dt = 0.01 * dd[i], .kappa_w = 0, .mass_w = dd[i] * dd[i], .spacing = dd[i],
+                          .thickness = 4.0 };
     struct run_out r = run(L, &f);
     snprintf(what, sizeof what, "frozen wall, spacing %g", dd[i]);
     print_run(what, &r);
