@@ -18,13 +18,13 @@ set_tests_properties(examples PROPERTIES TIMEOUT 600
 # consumer, nor loaded into an uninstrumented python3.
 if(NOT DI_SANITIZE)
 add_test(NAME install_consumer COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_install.sh)
-set_tests_properties(install_consumer PROPERTIES TIMEOUT 900
+set_tests_properties(install_consumer PROPERTIES TIMEOUT 900 COST 5
   ENVIRONMENT "DI_PYTHON=${DI_PYTHON};DI_BUILD=${PROJECT_BINARY_DIR};DI_SRC=${PROJECT_SOURCE_DIR};DI_EXAMPLES=$<TARGET_FILE_DIR:example_impact_modal>;OMP_NUM_THREADS=2")
 endif()
 
 # The Python package's tests (python/tests, pytest) against the build's shared library and CLI.
 if(DI_BUILD_SHARED AND DI_PYTHON AND NOT DI_SANITIZE)
   add_test(NAME python COMMAND ${DI_PYTHON} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/python/tests)
-  set_tests_properties(python PROPERTIES TIMEOUT 600
+  set_tests_properties(python PROPERTIES TIMEOUT 600 COST 10
     ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/python;DISKIMPACT_LIB=$<TARGET_FILE:diskimpact_shared>;DI_BIN=$<TARGET_FILE:diskimpact_cli>;OMP_NUM_THREADS=2;PYTHONDONTWRITEBYTECODE=1")
 endif()

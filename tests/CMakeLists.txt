@@ -87,3 +87,30 @@ endif()
 if(TEST test_lattice3d_threads)
   set_tests_properties(test_lattice3d_threads PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2;OMP_WAIT_POLICY=passive")
 endif()
+
+# ---- CI scheduling: ctest -j runs the tests in decreasing COST. A fresh clone has no
+# Testing/Temporary/CTestCostData.txt, so without these the longest tests (defined late:
+# cli_reproduce_golden is #65 of 81) started last and ran alone at the end of the run.
+# Seconds of CPU measured in session 7 on the loaded 2-core machine (only the order matters);
+# the sanitizer build has its own list (ASan/UBSan slows some tests 5x, others 1.5x).
+# (python and install_consumer: examples/CMakeLists.txt.)
+if(DI_SANITIZE)
+  set(DI_TEST_COSTS test_impact_lattice 37 test_lattice3d_threads 27 cli_collide 27 cli_badinput 26
+      test_modal_lwall 25 test_force_threads 24 test_critical_early 24 cli_sphere 18 cli_journal 17
+      test_thermal 16 test_sphere_dynamics 15 test_lattice3d_hessian 14 test_impact_lattice3d 14
+      test_modal_oblique 13 cli_continuum 13 cli_table 11 test_sphere_thermal 10 cli_sphere_cli 10
+      cli_progress 10 test_contact_law 9 cli_oblique 9 test_collide_modal_obl 8 cli_sphere_slow_v 8
+      cli_softwall 8 cli_figures 8 cli_thermal 7 cli_tables 7 cli_outputs 7 cli_theory 6)
+else()
+  set(DI_TEST_COSTS cli_reproduce_golden 250 test_modal_spectrum40_slow 60 test_pairs_impact 5
+      cli_reproduce 26 cli_collide 25 test_force_threads 21 cli_reproduce_thermal 16 test_lattice3d_threads 13
+      cli_badinput 13 test_lattice3d_hessian 10 test_modal_oblique 8 test_impact_lattice 8
+      cli_journal 8 test_critical_early 7 cli_oblique 6 test_thermal 5 test_sphere_modes 5
+      test_sphere_dynamics 5 test_impact_lattice3d 5 cli_sphere 5)
+endif()
+while(DI_TEST_COSTS)
+  list(POP_FRONT DI_TEST_COSTS _di_name _di_cost)
+  if(TEST ${_di_name})
+    set_tests_properties(${_di_name} PROPERTIES COST ${_di_cost})
+  endif()
+endwhile()
