@@ -20,10 +20,16 @@ mkdir -p "$work/gen" "$work/corpus" "$work/crash"
 printf '#define DI_VERSION "fuzz"\n#define DI_GIT_HASH "fuzz"\n' >"$work/gen/di_version.h"
 cp "$root"/tests/fuzz_corpus/* "$work/corpus/"
 cp "$root"/fuzz/corpus/* "$work/corpus/" 2>/dev/null || true
-srcs=$(ls "$root"/src/*/*.c)
-"$CC" -O1 -g -fsanitize=fuzzer,address,undefined,float-cast-overflow -fno-sanitize-recover=undefined,float-cast-overflow -fno-omit-frame-pointer \
-  -fopenmp -I"$root/include" -I"$root/src" -I"$work/gen" $srcs "$root"/app/cli*.c "$root/fuzz/fuzz_parsers.c" \
-  -o "$work/fuzz_parsers" -lgsl -lopenblas -llapacke -lm
+# one object per source, FUZZ_JOBS (default 2) compiles at a time (a single clang command
+# compiling all ~70 files ran on one core: ~55 s CPU, half of it the idle core's to take)
+SAN="-fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=undefined,float-cast-overflow"
+export CC SAN root work
+mkdir -p "$work/obj"
+ls "$root"/src/*/*.c "$root"/app/cli*.c "$root/fuzz/fuzz_parsers.c" | xargs -P "${FUZZ_JOBS:-2}" -n 1 sh -c '
+  f=$1; o=$(echo "${f#"$root"/}" | tr / _); o=${o%.c}.o
+  "$CC" -c -O1 -g -fsanitize=fuzzer-no-link $SAN -fno-omit-frame-pointer -fopenmp \
+    -I"$root/include" -I"$root/src" -I"$work/gen" "$f" -o "$work/obj/$o"' sh
+"$CC" -fsanitize=fuzzer $SAN -fopenmp "$work"/obj/*.o -o "$work/fuzz_parsers" -lgsl -lopenblas -llapacke -lm
 echo "fuzz/run.sh: fuzzing the parsers for $secs s"
 set +e
 "$work/fuzz_parsers" -max_total_time="$secs" -timeout=10 -rss_limit_mb=2048 -artifact_prefix="$work/crash/" \
