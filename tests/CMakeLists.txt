@@ -39,13 +39,16 @@ foreach(src ${DI_DIR_TESTS})
   set_tests_properties(${name} PROPERTIES TIMEOUT 600 ENVIRONMENT "OMP_NUM_THREADS=2")
 endforeach()
 
+# PYTHON: the interpreter cmake/python.cmake chose (DI_PYTHON, /usr/bin/python3 first; empty: the
+# scripts fall back to python3 on PATH). A pyenv shim first on PATH costs ~0.6 s of CPU per call
+# (measured), and cli_collide.sh alone calls python ~35 times.
 file(GLOB DI_SH_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli_*.sh)
 foreach(src ${DI_SH_TESTS})
   get_filename_component(name ${src} NAME_WE)
   add_test(NAME ${name} COMMAND bash ${src})
   set_tests_properties(${name} PROPERTIES TIMEOUT 600
     SKIP_RETURN_CODE 77
-    ENVIRONMENT "DI_BIN=$<TARGET_FILE:diskimpact_cli>;DI_LIB=$<TARGET_FILE:diskimpact>;DI_SRC=${PROJECT_SOURCE_DIR};OMP_NUM_THREADS=2")
+    ENVIRONMENT "DI_BIN=$<TARGET_FILE:diskimpact_cli>;DI_LIB=$<TARGET_FILE:diskimpact>;DI_SRC=${PROJECT_SOURCE_DIR};OMP_NUM_THREADS=2;PYTHON=${DI_PYTHON}")
   # whole-figure runs: in the Release suite, not in the sanitizer job (3-5x slower there)
   if(name MATCHES "^cli_reproduce")
     set_tests_properties(${name} PROPERTIES LABELS heavy)

@@ -12,7 +12,7 @@
 # one line naming the option, nothing on stdout), numerical failure (exit 3).
 set -eu
 . "$(dirname "${BASH_SOURCE[0]}")/lib.sh"   # BIN, $tmp, pass/fail, ok
-PY=python3
+PY=${PYTHON:-python3}   # PYTHON: the interpreter CMake found (DI_PYTHON)
 command -v "$PY" >/dev/null || { echo "SKIP: no python3 to read JSON"; exit 77; }
 jq_() { "$PY" -c "import json,sys,math; d=json.load(open('$1')); sys.exit(0 if ($2) else 1)"; }
 jget() { "$PY" -c "import json; d=json.load(open('$1')); print(repr($2))"; }

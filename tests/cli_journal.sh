@@ -75,7 +75,7 @@ desc="flipped byte: the later records are kept, exactly 1 task computed"; ok [ "
 desc="flipped byte: identical table"; ok cmp -s "$tmp/ref/out.csv" "$tmp/flip/out.csv"
 
 # forged records with a correct checksum: task 3 claiming iv = 5000000, and a task index outside the list
-python3 - "$tmp/ref/sweep.journal" "$tmp/forge/sweep.journal" <<'PY'
+"${PYTHON:-python3}" - "$tmp/ref/sweep.journal" "$tmp/forge/sweep.journal" <<'PY'
 import sys
 src, dst = sys.argv[1], sys.argv[2]
 lines = open(src).read().splitlines()

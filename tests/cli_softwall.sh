@@ -25,7 +25,7 @@ check() { if eval "$2"; then echo "PASS: $1"; else echo "FAIL: $1"; fail=1; fi; 
 rc=$?
 check "modal disk, --a0 0.01, v 0.1: exit 0 ($(head -c 200 "$T/soft.err"))" '[ $rc = 0 ]'
 if [ $rc = 0 ]; then
-  python3 - "$T/soft.json" <<'PY' || fail=1
+  "${PYTHON:-python3}" - "$T/soft.json" <<'PY' || fail=1
 import json, math, sys
 j = json.load(open(sys.argv[1]))
 a0, v, eps = j["a0"], j["v"], 1e-12

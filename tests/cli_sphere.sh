@@ -39,7 +39,7 @@ run mdt2 $MOD --v 0.05 --dt 0.02
 run mdt1 $MOD --v 0.05 --dt 0.01
 run disk --model lattice --radius 5 --v 0.05
 
-python3 - "$T" <<'PY' || fail=1
+"${PYTHON:-python3}" - "$T" <<'PY' || fail=1
 import json, math, sys
 T = sys.argv[1]
 J = lambda n: json.load(open(f"{T}/{n}.json"))

@@ -30,7 +30,7 @@ for th in 2.5 5 7.5; do
 done
 "$B" sweep $LAT --v 0.05 --theta 5 --quiet --json >"$T/swj.json" 2>/dev/null; rc=$?
 check "sweep --theta 5 --json: exit 0" '[ $rc = 0 ]'
-python3 - "$T" <<'PY' || fail=1
+"${PYTHON:-python3}" - "$T" <<'PY' || fail=1
 import json, sys
 T = sys.argv[1]
 bad = 0
@@ -69,7 +69,7 @@ for cell in "8 500 0.005" "12 1000 0.0025"; do
   set -- $cell
   "$B" impact --model modal --body sphere --lmax $1 --wmax $1 --a0 $2 --dt $3 --v 0.1 --json >"$T/ex_$1.json" 2>/dev/null
 done
-python3 - "$T" <<'PY' || fail=1
+"${PYTHON:-python3}" - "$T" <<'PY' || fail=1
 import json, sys
 T = sys.argv[1]
 rows = {(int(l.split(",")[1]), float(l.split(",")[0])): l.split(",") for l in open(f"{T}/ex.csv") if l[0].isdigit()}
@@ -97,7 +97,7 @@ for cmd in impact sweep compress; do
   "$B" $cmd --help >"$T/h.txt" 2>&1
   d=$(awk '$1 ~ /^--/ {print $1}' "$T/h.txt" | sort | uniq -d | tr '\n' ' ')
   check "$cmd --help: every option once (duplicates: '$d')" '[ -z "$d" ]'
-  python3 - "$T/h.txt" "$cmd" <<'PY' || fail=1
+  "${PYTHON:-python3}" - "$T/h.txt" "$cmd" <<'PY' || fail=1
 import re, sys
 bad = []
 for line in open(sys.argv[1]):

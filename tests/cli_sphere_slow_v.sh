@@ -9,7 +9,7 @@ B=${DI_BIN:?}
 T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
 "$B" impact --v 1e-4 --body sphere --model modal --lmax 6 --wmax 10 --json >"$T/j" 2>"$T/err"; rc=$?
-python3 - "$T/j" "$rc" "$T/err" <<'PY'
+"${PYTHON:-python3}" - "$T/j" "$rc" "$T/err" <<'PY'
 import json, sys
 rc = int(sys.argv[2])
 if rc != 0:
