@@ -1,7 +1,7 @@
 # Thin wrapper around CMake.
 #   make            Release build into build/ (build/diskimpact, build/libdiskimpact.{a,so}, examples)
 #   make test       everything CI runs: the Release suite, the MPI build's suite (the CLI only),
-#                   the ASan/UBSan build's fast tests (labels slow and heavy excluded),
+#                   the ASan/UBSan build's fast tests (labels slow, heavy, nosan excluded: docs/testing.md),
 #                   and a 20 s fuzz of the parsers
 #   make test-fast  the Release suite only
 #   make demo       the main job (see README)
@@ -32,7 +32,7 @@ test-sanitize:
 	@test -f build-asan/CMakeCache.txt || cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDI_SANITIZE=ON -DDI_BUILD_BENCH=OFF
 	cmake --build build-asan -j$(JOBS)
 	cd build-asan && UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 ASAN_OPTIONS=detect_leaks=1 \
-	  ctest --output-on-failure -j$(JOBS) -LE 'slow|heavy'
+	  ctest --output-on-failure -j$(JOBS) -LE 'slow|heavy|nosan'
 
 test: test-fast test-mpi test-sanitize
 	bash fuzz/run.sh 20

@@ -17,8 +17,8 @@ foreach(src ${DI_C_TESTS})
   if(name MATCHES "_slow$")
     set_tests_properties(${name} PROPERTIES LABELS slow)
   endif()
-  # impacts on the 7450-point lattice wall: 36 s in the Release suite, 104 s under ASan
-  # (the pair code's own tests, test_pairs*, still run there)
+  # impacts on the lattice wall, up to 3620 points: not under ASan (the pair code's own tests,
+  # test_pairs*, and test_oblique, cli_oblique on the lattice wall run there)
   if(name STREQUAL "test_pairs_impact")
     set_tests_properties(${name} PROPERTIES LABELS heavy)
   endif()
@@ -90,6 +90,31 @@ endif()
 if(TEST test_lattice3d_threads)
   set_tests_properties(test_lattice3d_threads PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2;OMP_WAIT_POLICY=passive")
 endif()
+
+# ---- Not in the sanitizer job (label nosan): tests whose library and CLI code (src/, app/,
+# include/) the other tests of the ASan/UBSan job execute as well, from per-test line coverage
+# (gcc --coverage, session 7, docs/testing.md): the job still executes all 957 functions and
+# 10170 of the 10172 lines that the whole job executed; the two lines it loses are error returns
+# (modal3d.c:380, cmd_critical.c:123, both still run by the Release suite, which runs every test
+# below). ASan CPU seconds saved in brackets (loaded machine), 130 of 489; main coverers after.
+#   test_impact_lattice (37)     cli_journal, test_contact, cli_progress
+#   cli_sphere (18)              cli_badinput, cli_sphere_cli, cli_outputs
+#   test_thermal (16)            cli_journal, cli_collide, cli_tables
+#   test_sphere_thermal (10)     cli_sphere_cli, cli_dump_sphere (loses modal3d.c:380)
+#   test_contact_law (9)         cli_continuum, test_hysteresis
+#   test_collide_modal_obl (8)   cli_collide, test_collide_modal
+#   cli_softwall (8)             cli_tables, cli_oblique, cli_collide
+#   cli_sphere_slow_v (8)        cli_sphere_cli
+#   cli_thermal (7)              cli_journal, cli_tables (loses cmd_critical.c:123)
+#   test_modal_spectrum (4)      cli_modal, cli_tables
+#   cli_sweep (4)                cli_tables, cli_journal
+set(DI_NOSAN_TESTS test_impact_lattice cli_sphere cli_sphere_slow_v test_thermal test_sphere_thermal test_contact_law
+    test_collide_modal_obl cli_softwall cli_thermal test_modal_spectrum cli_sweep)
+foreach(_di_name ${DI_NOSAN_TESTS})
+  if(TEST ${_di_name})
+    set_property(TEST ${_di_name} APPEND PROPERTY LABELS nosan)
+  endif()
+endforeach()
 
 # ---- CI scheduling: ctest -j runs the tests in decreasing COST. A fresh clone has no
 # Testing/Temporary/CTestCostData.txt, so without these the longest tests (defined late:
