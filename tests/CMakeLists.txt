@@ -131,7 +131,7 @@ if(DI_SANITIZE)
       cli_softwall 8 cli_figures 8 cli_thermal 7 cli_tables 7 cli_outputs 7 cli_theory 6)
 else()
   set(DI_TEST_COSTS cli_reproduce_golden 250 test_modal_spectrum40_slow 60 test_pairs_impact 5
-      cli_reproduce 26 cli_collide 25 test_force_threads 21 cli_reproduce_thermal 16 test_lattice3d_threads 13
+      cli_reproduce 26 cli_collide 25 test_force_threads 21 cli_reproduce_thermal 16 cli_reproduce_protocol 13 test_lattice3d_threads 13
       cli_badinput 13 test_lattice3d_hessian 10 test_modal_oblique 8 test_impact_lattice 8
       cli_journal 8 test_critical_early 7 cli_oblique 6 test_thermal 5 test_sphere_modes 5
       test_sphere_dynamics 5 test_impact_lattice3d 5 cli_sphere 5)
