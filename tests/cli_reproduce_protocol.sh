@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Model A's integrator in the paper's figures (label heavy: Release suite only, like the other cli_reproduce tests) (docs/reproduce.md "Model A's integrator"):
+# Model A's integrator in the paper's figures (docs/reproduce.md "Model A's integrator"; label heavy:
+# the Release suite only, like the other cli_reproduce tests):
 # reproduce integrates model A with rkn4 (McLachlan's SB3A) at dt = 0.02 sqrt(m/kappa) instead
 # of sym4 (Forest-Ruth) at 5e-3. Checked against an independent route, classical RK4 at
 # dt 6.4e-4 (the paper's step / 2.5; halving it moves e by 4e-14 and the contact time by
@@ -22,7 +23,7 @@ for case in "100 0.15" "100 0.02" "25 0.1"; do
   "$BIN" impact $G --a0 "$a0" --v "$v" --integrator rkn4 --dt 0.02 --json > "$tmp/new_${a0}_${v}.json"
   "$BIN" impact $G --a0 "$a0" --v "$v" --integrator sym4 --dt 5e-3 --json > "$tmp/old_${a0}_${v}.json"
   desc="a0 $a0, v $v: rkn4 dt 0.02 within 1e-7 of RK4 dt 6.4e-4 in e, 3e-4 R/c in contact time, energy error <= 1e-8"
-  ok python3 - "$tmp/ref_${a0}_${v}.json" "$tmp/new_${a0}_${v}.json" <<'EOF'
+  ok "${PYTHON:-python3}" - "$tmp/ref_${a0}_${v}.json" "$tmp/new_${a0}_${v}.json" <<'EOF'
 import json, sys
 r, n = (json.load(open(p)) for p in sys.argv[1:3])
 de, dtau = abs(n["e"] - r["e"]), abs(n["contact_time"] - r["contact_time"])
@@ -31,7 +32,7 @@ sys.exit(0 if de <= 1e-7 and dtau <= 3e-4 and n["energy_error"] <= 1e-8 and n["p
 EOF
 done
 desc="a0 100, v 0.15: rkn4 at dt 0.02 is >= 5x closer to the reference e than sym4 at dt 5e-3 (with 2.4x fewer forces)"
-ok python3 - "$tmp/ref_100_0.15.json" "$tmp/new_100_0.15.json" "$tmp/old_100_0.15.json" <<'EOF'
+ok "${PYTHON:-python3}" - "$tmp/ref_100_0.15.json" "$tmp/new_100_0.15.json" "$tmp/old_100_0.15.json" <<'EOF'
 import json, sys
 r, n, o = (json.load(open(p)) for p in sys.argv[1:4])
 dn, do = abs(n["e"] - r["e"]), abs(o["e"] - r["e"])
