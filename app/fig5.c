@@ -143,7 +143,7 @@ static void f5_done(void *ctx, int j, int status)
 }
 
 /* Every impact: tau, e, energy error, flips into row blocks j < nr (radius j) and nr (R = 20, threshold thr_alt). */
-static int f5_run(struct repro_ctx *rc, const double *radii, int nr, const double *v, int nv, double a0, double theta, double dt,
+static int f5_run(struct repro_ctx *rc, const double *radii, int nr, const double *v, int nv, double a0, double theta,
                   double thr_alt, double *tau, double *ee, double *eerr, int *flips, int *npts, struct di_error *err)
 {
   struct f5_pool *P = calloc(1, sizeof *P);
@@ -158,7 +158,7 @@ static int f5_run(struct repro_ctx *rc, const double *radii, int nr, const doubl
   for (int j = 0; j < nr; j++) {
     struct di_body_params bp = { .model = di_model_find("lattice"),
                                  .lattice = { .radius = radii[j], .a0 = a0, .wall = DI_WALL_ALL, .disorder_seed = 1 } };
-    repro_spec(rc, &P->s[j], &bp, rc->schemeA->name, dt);
+    repro_spec_a(rc, &P->s[j], &bp);
     di_body_params_set_theta(&P->s[j].body, theta);
     if ((r = di_body_create(&P->s[j].body, &P->b[j], err))) goto out;
     npts[j] = di_body_size(P->b[j]);
@@ -218,7 +218,7 @@ int fig5_run(struct repro_ctx *rc, const struct repro_figure *f, struct di_error
   /* every impact of every radius in one pool, the largest disks first (before: one sweep per radius,
    * each ending with a core idle); the R = 20 block with the 0.1% threshold (block nr) is the same
    * impacts as R = 20 with 1% (the threshold only reads the force history): measured on them */
-  if ((r = f5_run(rc, radii, nr, v, nv, a0, theta, dt, thr_alt, tau, ee, eerr, flips, npts, err))) goto out;
+  if ((r = f5_run(rc, radii, nr, v, nv, a0, theta, thr_alt, tau, ee, eerr, flips, npts, err))) goto out;
   struct fit5 fr[8], fall, fq = fit_mul(v, tq, nv), fq1 = fit_mul(v, tq1, nv), fq01 = fit_mul(v, tq01, nv), fqp = fit_mul(v, tqp, nv);
   for (int j = 0; j <= nr; j++) fr[j] = fit_mul(v, tau + j * nv, nv);
   {

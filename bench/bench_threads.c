@@ -10,9 +10,12 @@
  * is the work the second thread adds)
  * Each repetition ends with a control (session 7): two independent disks of the same radius at
  * once, one per OpenMP thread, each stepped serially on its own state (nothing shared); its time
- * per step over the 1-thread column's is how much the two cores slow each other down at that
- * moment (1.0 on free cores; this VM's vCPUs sometimes run each other at 0.6).  The '#' line
- * gives it and the team step's speed-up in the repetitions whose control was below 1.1. */
+ * per step (the slower thread's) over the 1-thread column's is how much the two cores slow each
+ * other down at that moment (1.0 on free, equal cores; this VM's vCPUs sometimes run each other
+ * at 0.6).  Unequal cores read above 1 too when the 1-thread column ran on the faster one: at
+ * idle 1.26-1.30 with thread 0 on CPU 0, 0.98 with it on CPU 1 (bench/README.md, end of
+ * session 7), so compare both placements.  The '#' line gives it and the team step's speed-up
+ * in the repetitions whose control was below 1.1. */
 #include <omp.h>
 #include <stdio.h>
 #include <stdlib.h>
